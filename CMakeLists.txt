@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.18)
+project(wetgran LANGUAGES C CXX VERSION 0.1.0)
+
+# Cohesion styles for the packaged LIGGGHTS 3.8 (Debian's liggghts + libliggghts-dev),
+# compiled into a drop-in `liggghts` executable without patching or rebuilding LIGGGHTS.
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 11)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+# Our template instantiations stay private to the executable: none of them may interpose on the
+# library's own copies of the same inline functions.
+set(CMAKE_CXX_VISIBILITY_PRESET hidden)
+set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
+
+find_package(MPI REQUIRED COMPONENTS CXX)
+find_path(LIGGGHTS_INCLUDE_DIR contact_models.h PATH_SUFFIXES liggghts
+          DOC "directory with LIGGGHTS' headers (libliggghts-dev)")
+find_library(LIGGGHTS_LIBRARY NAMES liggghts DOC "libliggghts.so (libliggghts-dev)")
+if(NOT LIGGGHTS_INCLUDE_DIR OR NOT LIGGGHTS_LIBRARY)
+    message(FATAL_ERROR "LIGGGHTS not found: apt-get install liggghts libliggghts-dev")
+endif()
+get_filename_component(LIGGGHTS_LIBRARY_REAL "${LIGGGHTS_LIBRARY}" REALPATH)
+
+include(cmake/LiggghtsStyles.cmake)
+set(WETGRAN_GENERATED_DIR "${CMAKE_BINARY_DIR}/generated")
+liggghts_generate_styles(
+    LIGGGHTS_INCLUDE_DIR "${LIGGGHTS_INCLUDE_DIR}"
+    PLUGIN_DIR "${CMAKE_SOURCE_DIR}/src-plugin"
+    OUT_DIR "${WETGRAN_GENERATED_DIR}"
+    LIBRARY "${LIGGGHTS_LIBRARY_REAL}")
+
+# Header-only force laws, free of LIGGGHTS (unit-tested on their own).
+add_library(wetgran_laws INTERFACE)
+target_include_directories(wetgran_laws INTERFACE "${CMAKE_SOURCE_DIR}/src-plugin")
+
+add_executable(liggghts
+    src-plugin/main.cpp
+    src-plugin/register_models.cpp
+    ${WETGRAN_VARIANT_SOURCES})
+target_include_directories(liggghts PRIVATE
+    "${WETGRAN_GENERATED_DIR}" "${CMAKE_SOURCE_DIR}/src-plugin")
+# SYSTEM: LIGGGHTS' own headers are not ours to warn about.
+target_include_directories(liggghts SYSTEM PRIVATE "${LIGGGHTS_INCLUDE_DIR}")
+target_link_libraries(liggghts PRIVATE wetgran_laws "${LIGGGHTS_LIBRARY}" MPI::MPI_CXX)
+target_compile_options(liggghts PRIVATE -Wall -Wno-unused-variable -Wno-unused-but-set-variable -Wno-maybe-uninitialized)
+install(TARGETS liggghts RUNTIME DESTINATION bin)
+
+include(CTest)
+if(BUILD_TESTING)
+    add_subdirectory(tests)
+endif()

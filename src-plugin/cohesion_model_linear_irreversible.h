@@ -1,0 +1,173 @@
+// cohesion linear/irreversible: linear irreversible adhesion (WCPT7 2014, eqs. 5-6).
+// Follows LIGGGHTS' cohesion_model_*.h convention, so this header also drops into a LIGGGHTS
+// source tree (with laws/, cohesion_range.h and property_checks.h beside it).
+//
+// Per type pair: maxAdhesiveForce f0 [N] > 0 and adhesionStiffness k_c [N/m] > 0.
+// A pair bonds when it first touches: -f0 is added to the normal force while in contact, and
+// -f0 - k_c*delta on the gap -f0/k_c < delta <= 0; beyond that the bond is gone until the pair
+// touches again. The bond flag is one contact-history value, so LIGGGHTS carries it through
+// re-neighbouring, processor migration and restart files.
+#ifdef COHESION_MODEL
+COHESION_MODEL(COHESION_LINEAR_IRREVERSIBLE,linear/irreversible,41)
+#else
+
+#ifndef COHESION_MODEL_LINEAR_IRREVERSIBLE_H_
+#define COHESION_MODEL_LINEAR_IRREVERSIBLE_H_
+
+#include "contact_models.h"
+#include "cohesion_model_base.h"
+#include "global_properties.h"
+#include "laws/linear_irreversible.h"
+#include "cohesion_range.h"
+#include "property_checks.h"
+#include <cmath>
+
+namespace wetgran {
+// Creators for the property registry; plain inline (not static) so that every translation
+// unit hands the registry the same function and it sees one implementation.
+inline MatrixProperty *createMaxAdhesiveForce(PropertyRegistry &registry, const char *caller, bool)
+{
+    return MODEL_PARAMS::createPerTypePairProperty(registry, "maxAdhesiveForce", caller);
+}
+inline MatrixProperty *createAdhesionStiffness(PropertyRegistry &registry, const char *caller, bool)
+{
+    return MODEL_PARAMS::createPerTypePairProperty(registry, "adhesionStiffness", caller);
+}
+} // namespace wetgran
+
+namespace LIGGGHTS {
+namespace ContactModels {
+
+template<>
+class CohesionModel<COHESION_LINEAR_IRREVERSIBLE> : public CohesionModelBase {
+public:
+    CohesionModel(LAMMPS *lmp, IContactHistorySetup *hsetup, class ContactModelBase *cmb) :
+        CohesionModelBase(lmp, hsetup, cmb),
+        f0_(NULL),
+        kc_(NULL),
+        bondOffset_(hsetup->add_history_value("linIrrBond", "0")),
+        tangentialReduce_(false)
+    {}
+
+    void registerSettings(Settings &settings)
+    {
+        settings.registerOnOff("tangential_reduce", tangentialReduce_, false);
+    }
+
+    inline void postSettings(IContactHistorySetup *, ContactModelBase *) {}
+
+    void connectToProperties(PropertyRegistry &registry)
+    {
+        registry.registerProperty("maxAdhesiveForce", &wetgran::createMaxAdhesiveForce);
+        registry.registerProperty("adhesionStiffness", &wetgran::createAdhesionStiffness);
+        registry.connect("maxAdhesiveForce", f0_, kCaller);
+        registry.connect("adhesionStiffness", kc_, kCaller);
+
+        const int maxType = registry.max_type();
+        wetgran::checkPerTypePair(error, kStyle, "maxAdhesiveForce", "f0, N",
+                                  wetgran::kPositive, f0_, maxType);
+        wetgran::checkPerTypePair(error, kStyle, "adhesionStiffness", "k_c, N/m",
+                                  wetgran::kPositive, kc_, maxType);
+
+        if (force->cg_active()) error->cg(FLERR, kCaller);
+
+        registerContactRange(registry.min_radius(), maxType);
+    }
+
+    // In contact: bond (if new) and add -f0 along the normal.
+    void surfacesIntersect(SurfacesIntersectData &sidata, ForceData &i_forces, ForceData &j_forces)
+    {
+        const int itype = sidata.itype, jtype = sidata.jtype;
+        const double f0 = f0_[itype][jtype];
+        double *const bond = &sidata.contact_history[bondOffset_];
+        if (bond[0] == 0.0) {
+            wetgran::checkBondRange(neighbor, error, kStyle, "range f0/k_c",
+                                    wetgran::laws::linearIrreversibleRange(f0, kc_[itype][jtype]),
+                                    sidata.radi, sidata.radj, sidata.is_wall);
+            bond[0] = 1.0;
+        }
+        if (sidata.contact_flags) *sidata.contact_flags |= CONTACT_COHESION_MODEL;
+
+        const double fn = -f0;
+        if (tangentialReduce_) sidata.Fn += fn;
+        applyNormalForce(sidata.is_wall ? fn * sidata.area_ratio : fn, sidata.en, sidata.is_wall,
+                         i_forces, j_forces);
+    }
+
+    // Not touching: while bonded, -f0 - k_c*delta on the gap branch; past -f0/k_c the bond breaks.
+    void surfacesClose(SurfacesCloseData &scdata, ForceData &i_forces, ForceData &j_forces)
+    {
+        double *const bond = &scdata.contact_history[bondOffset_];
+        if (bond[0] == 0.0) {
+            if (scdata.contact_flags) *scdata.contact_flags &= ~CONTACT_COHESION_MODEL;
+            return;
+        }
+        const int itype = scdata.itype, jtype = scdata.jtype;
+        const double r = std::sqrt(scdata.rsq);
+        const double delta = scdata.radsum - r;
+        const double fn = wetgran::laws::linearIrreversibleForce(delta, f0_[itype][jtype],
+                                                                 kc_[itype][jtype]);
+        if (fn == 0.0) {
+            bond[0] = 0.0;
+            if (scdata.contact_flags) *scdata.contact_flags &= ~CONTACT_COHESION_MODEL;
+            return;
+        }
+        if (scdata.contact_flags) *scdata.contact_flags |= CONTACT_COHESION_MODEL;
+        scdata.has_force_update = true;
+        const double rinv = 1.0 / r;
+        const double en[3] = {scdata.delta[0] * rinv, scdata.delta[1] * rinv, scdata.delta[2] * rinv};
+        applyNormalForce(scdata.is_wall ? fn * scdata.area_ratio : fn, en, scdata.is_wall,
+                         i_forces, j_forces);
+    }
+
+    inline void endSurfacesIntersect(SurfacesIntersectData &, ForceData &, ForceData &) {}
+    void beginPass(SurfacesIntersectData &, ForceData &, ForceData &) {}
+    void endPass(SurfacesIntersectData &, ForceData &, ForceData &) {}
+
+private:
+    static constexpr const char *kStyle = "linear/irreversible";
+    static constexpr const char *kCaller = "cohesion linear/irreversible";
+
+    static inline void applyNormalForce(double fn, const double *en, bool isWall,
+                                        ForceData &i_forces, ForceData &j_forces)
+    {
+        const double fx = fn * en[0], fy = fn * en[1], fz = fn * en[2];
+        i_forces.delta_F[0] += fx;
+        i_forces.delta_F[1] += fy;
+        i_forces.delta_F[2] += fz;
+        if (isWall) return;
+        j_forces.delta_F[0] -= fx;
+        j_forces.delta_F[1] -= fy;
+        j_forces.delta_F[2] -= fz;
+    }
+
+    // The range f0/k_c does not depend on the radii; what LIGGGHTS follows does
+    // ((factor - 1) * (r_i + r_j), or * r_i at walls), so the smallest radius decides.
+    void registerContactRange(double minRadius, int maxType)
+    {
+        const wetgran::WallTypes walls = wetgran::wallTypes(modify, maxType);
+        const std::vector<bool> &isWall = walls.any;
+        double factor = 1.0;
+        for (int i = 1; i <= maxType; ++i)
+            for (int j = 1; j <= maxType; ++j) {
+                if (isWall[i] && isWall[j]) continue;
+                const double range = wetgran::laws::linearIrreversibleRange(f0_[i][j], kc_[i][j]);
+                const double radsum = (isWall[i] || isWall[j]) ? minRadius : 2.0 * minRadius;
+                factor = std::max(factor, wetgran::contactDistanceFactorFor(range, radsum));
+                if (walls.primitive[j])
+                    wetgran::checkPrimitiveWallRange(neighbor, error, kStyle, "range f0/k_c", range, j);
+            }
+        neighbor->register_contact_dist_factor(factor);
+    }
+
+    double **f0_;
+    double **kc_;
+    const int bondOffset_;
+    bool tangentialReduce_;
+};
+
+} // namespace ContactModels
+} // namespace LIGGGHTS
+
+#endif // COHESION_MODEL_LINEAR_IRREVERSIBLE_H_
+#endif

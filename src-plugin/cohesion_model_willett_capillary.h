@@ -1,0 +1,206 @@
+// cohesion willett/capillary: capillary liquid bridge of Willett et al. with a rupture distance
+// (WCPT7 2014, eqs. 7-10). Follows LIGGGHTS' cohesion_model_*.h convention, so this header also
+// drops into a LIGGGHTS source tree (with laws/, cohesion_range.h and property_checks.h beside it).
+//
+// Properties: liquidBridgeVolume V_b [m^3] per type pair (>= 0; 0 = dry pair), surfaceTension
+// gamma [N/m] (scalar, > 0), contactAngle theta [degrees] per type (0 <= theta < 90; a pair uses
+// the mean of its two types). A bridge forms when a pair first touches and breaks for good when
+// the gap exceeds s_crit. Its constants (f_max, 1/length, s_crit) are cached in the contact
+// history when it forms, so the hot path needs no pow/cbrt/cos.
+#ifdef COHESION_MODEL
+COHESION_MODEL(COHESION_WILLETT_CAPILLARY,willett/capillary,42)
+#else
+
+#ifndef COHESION_MODEL_WILLETT_CAPILLARY_H_
+#define COHESION_MODEL_WILLETT_CAPILLARY_H_
+
+#include "contact_models.h"
+#include "cohesion_model_base.h"
+#include "global_properties.h"
+#include "laws/willett.h"
+#include "cohesion_range.h"
+#include "property_checks.h"
+#include <cmath>
+
+namespace wetgran {
+// Registry creators; plain inline so that all translation units share one implementation.
+inline MatrixProperty *createLiquidBridgeVolume(PropertyRegistry &registry, const char *caller, bool)
+{
+    return MODEL_PARAMS::createPerTypePairProperty(registry, "liquidBridgeVolume", caller);
+}
+// Read in degrees without LIGGGHTS' own [0, 180] check: this style allows [0, 90) and says so.
+inline VectorProperty *createContactAngleDegrees(PropertyRegistry &registry, const char *caller, bool)
+{
+    return MODEL_PARAMS::createPerTypeProperty(registry, "contactAngle", caller);
+}
+} // namespace wetgran
+
+namespace LIGGGHTS {
+namespace ContactModels {
+
+template<>
+class CohesionModel<COHESION_WILLETT_CAPILLARY> : public CohesionModelBase {
+public:
+    CohesionModel(LAMMPS *lmp, IContactHistorySetup *hsetup, class ContactModelBase *cmb) :
+        CohesionModelBase(lmp, hsetup, cmb),
+        vb_(NULL),
+        thetaDeg_(NULL),
+        gamma_(0.0),
+        // One flag and the three cached constants of wetgran::laws::WillettBridge, in order.
+        bridgeOffset_(hsetup->add_history_value("willettBridge", "0")),
+        tangentialReduce_(false)
+    {
+        hsetup->add_history_value("willettFmax", "0");
+        hsetup->add_history_value("willettInvLength", "0");
+        hsetup->add_history_value("willettSCrit", "0");
+    }
+
+    void registerSettings(Settings &settings)
+    {
+        settings.registerOnOff("tangential_reduce", tangentialReduce_, false);
+    }
+
+    inline void postSettings(IContactHistorySetup *, ContactModelBase *) {}
+
+    void connectToProperties(PropertyRegistry &registry)
+    {
+        registry.registerProperty("liquidBridgeVolume", &wetgran::createLiquidBridgeVolume);
+        registry.registerProperty("surfaceTension", &MODEL_PARAMS::createSurfaceTension);
+        registry.registerProperty("willett/contactAngleDegrees", &wetgran::createContactAngleDegrees);
+        registry.connect("liquidBridgeVolume", vb_, kCaller);
+        registry.connect("surfaceTension", gamma_, kCaller);
+        registry.connect("willett/contactAngleDegrees", thetaDeg_, kCaller);
+
+        const int maxType = registry.max_type();
+        wetgran::checkPerTypePair(error, kStyle, "liquidBridgeVolume", "V_b, m^3",
+                                  wetgran::kNonNegative, vb_, maxType);
+        wetgran::checkScalar(error, kStyle, "surfaceTension", "gamma, N/m", wetgran::kPositive,
+                             gamma_);
+        static const wetgran::Range kAngle = {0.0, 90.0, false, true, "in [0, 90) degrees"};
+        wetgran::checkPerType(error, kStyle, "contactAngle", "theta, degrees", kAngle, thetaDeg_,
+                              maxType);
+        theta_.assign(maxType + 1, 0.0);
+        for (int i = 1; i <= maxType; ++i) theta_[i] = thetaDeg_[i] * M_PI / 180.0;
+
+        if (force->cg_active()) error->cg(FLERR, kCaller);
+
+        registerContactRange(registry.min_radius(), maxType);
+    }
+
+    // In contact: form the bridge (if new and wet) and add -f_max along the normal.
+    void surfacesIntersect(SurfacesIntersectData &sidata, ForceData &i_forces, ForceData &j_forces)
+    {
+        double *const h = &sidata.contact_history[bridgeOffset_];
+        if (h[0] == 0.0 && !formBridge(sidata, h)) return;
+        if (sidata.contact_flags) *sidata.contact_flags |= CONTACT_COHESION_MODEL;
+
+        const double fn = -h[1];
+        if (tangentialReduce_) sidata.Fn += fn;
+        applyNormalForce(sidata.is_wall ? fn * sidata.area_ratio : fn, sidata.en, sidata.is_wall,
+                         i_forces, j_forces);
+    }
+
+    // Not touching: the bridge pulls with eq. 7 until the gap exceeds s_crit, then breaks.
+    void surfacesClose(SurfacesCloseData &scdata, ForceData &i_forces, ForceData &j_forces)
+    {
+        double *const h = &scdata.contact_history[bridgeOffset_];
+        if (h[0] == 0.0) {
+            if (scdata.contact_flags) *scdata.contact_flags &= ~CONTACT_COHESION_MODEL;
+            return;
+        }
+        const wetgran::laws::WillettBridge bridge = {h[1], h[2], h[3]};
+        const double r = std::sqrt(scdata.rsq);
+        const double s = r - scdata.radsum;
+        if (s > bridge.sCrit) {
+            h[0] = h[1] = h[2] = h[3] = 0.0;
+            if (scdata.contact_flags) *scdata.contact_flags &= ~CONTACT_COHESION_MODEL;
+            return;
+        }
+        if (scdata.contact_flags) *scdata.contact_flags |= CONTACT_COHESION_MODEL;
+        scdata.has_force_update = true;
+        const double fn = wetgran::laws::willettForce(bridge, s);
+        const double rinv = 1.0 / r;
+        const double en[3] = {scdata.delta[0] * rinv, scdata.delta[1] * rinv, scdata.delta[2] * rinv};
+        applyNormalForce(scdata.is_wall ? fn * scdata.area_ratio : fn, en, scdata.is_wall,
+                         i_forces, j_forces);
+    }
+
+    inline void endSurfacesIntersect(SurfacesIntersectData &, ForceData &, ForceData &) {}
+    void beginPass(SurfacesIntersectData &, ForceData &, ForceData &) {}
+    void endPass(SurfacesIntersectData &, ForceData &, ForceData &) {}
+
+private:
+    static constexpr const char *kStyle = "willett/capillary";
+    static constexpr const char *kCaller = "cohesion willett/capillary";
+
+    double pairTheta(int itype, int jtype) const { return 0.5 * (theta_[itype] + theta_[jtype]); }
+
+    // Computes and caches the bridge constants; false (no bridge) for a dry pair (V_b = 0).
+    bool formBridge(const SurfacesIntersectData &sidata, double *h)
+    {
+        const int itype = sidata.itype, jtype = sidata.jtype;
+        const double vb = vb_[itype][jtype];
+        if (vb <= 0.0) return false;
+        const double rEff = sidata.is_wall
+                                ? wetgran::laws::willettEffectiveRadiusWall(sidata.radi)
+                                : wetgran::laws::willettEffectiveRadius(sidata.radi, sidata.radj);
+        const wetgran::laws::WillettBridge b =
+            wetgran::laws::willettBridge(rEff, vb, gamma_, pairTheta(itype, jtype));
+        wetgran::checkBondRange(neighbor, error, kStyle, "rupture distance", b.sCrit, sidata.radi,
+                                sidata.radj, sidata.is_wall);
+        h[0] = 1.0;
+        h[1] = b.fmax;
+        h[2] = b.invLength;
+        h[3] = b.sCrit;
+        return true;
+    }
+
+    static inline void applyNormalForce(double fn, const double *en, bool isWall,
+                                        ForceData &i_forces, ForceData &j_forces)
+    {
+        const double fx = fn * en[0], fy = fn * en[1], fz = fn * en[2];
+        i_forces.delta_F[0] += fx;
+        i_forces.delta_F[1] += fy;
+        i_forces.delta_F[2] += fz;
+        if (isWall) return;
+        j_forces.delta_F[0] -= fx;
+        j_forces.delta_F[1] -= fy;
+        j_forces.delta_F[2] -= fz;
+    }
+
+    // Largest rupture distance relative to what LIGGGHTS follows, at the smallest radius:
+    // two spheres of r_min (r_eff = r_min, r_i + r_j = 2 r_min) or one at a wall (r_eff = 2 r_min).
+    void registerContactRange(double minRadius, int maxType)
+    {
+        const wetgran::WallTypes walls = wetgran::wallTypes(modify, maxType);
+        const std::vector<bool> &isWall = walls.any;
+        double factor = 1.0;
+        for (int i = 1; i <= maxType; ++i)
+            for (int j = 1; j <= maxType; ++j) {
+                if ((isWall[i] && isWall[j]) || vb_[i][j] <= 0.0) continue;
+                const bool wall = isWall[i] || isWall[j];
+                const double rEff = wall ? wetgran::laws::willettEffectiveRadiusWall(minRadius)
+                                         : wetgran::laws::willettEffectiveRadius(minRadius, minRadius);
+                const double sCrit =
+                    wetgran::laws::willettRuptureDistance(rEff, vb_[i][j], pairTheta(i, j));
+                const double radsum = wall ? minRadius : 2.0 * minRadius;
+                factor = std::max(factor, wetgran::contactDistanceFactorFor(sCrit, radsum));
+                if (walls.primitive[j])
+                    wetgran::checkPrimitiveWallRange(neighbor, error, kStyle, "rupture distance", sCrit, j);
+            }
+        neighbor->register_contact_dist_factor(factor);
+    }
+
+    double **vb_;
+    double *thetaDeg_;
+    std::vector<double> theta_;  // radians, per type
+    double gamma_;
+    const int bridgeOffset_;
+    bool tangentialReduce_;
+};
+
+} // namespace ContactModels
+} // namespace LIGGGHTS
+
+#endif // COHESION_MODEL_WILLETT_CAPILLARY_H_
+#endif

@@ -1,0 +1,80 @@
+// Capillary liquid bridge of Willett et al. (Langmuir 16, 2000) as used by Roy, Singh, Luding,
+// Weinhart, WCPT7 2014, eqs. 7-10.
+//
+// Header-only, no LIGGGHTS dependency: the LIGGGHTS model class and the unit tests call the
+// same functions. Sign convention as LIGGGHTS' Fn: positive pushes the surfaces apart, so the
+// capillary force is negative. s = -delta is the gap between the surfaces (< 0 in contact).
+//
+// Everything that needs sqrt/cbrt/cos is computed once, when a bridge forms
+// (willettBridge), and cached per contact; willettForce is the hot path: two multiply-adds
+// and one division.
+#ifndef WETGRAN_LAWS_WILLETT_H
+#define WETGRAN_LAWS_WILLETT_H
+
+#include <cmath>
+
+namespace wetgran {
+namespace laws {
+
+// Per-contact constants of one bridge.
+struct WillettBridge {
+    double fmax;       // 2 pi gamma r_eff cos(theta)  [N], force at contact
+    double invLength;  // sqrt(r_eff / V_b)           [1/m], s_hat = s * invLength
+    double sCrit;      // rupture distance, eq. 8      [m]
+};
+
+// Effective radius: harmonic mean 2 r_i r_j / (r_i + r_j). A wall is the limit r_j -> inf: 2 r_i.
+inline double willettEffectiveRadius(double ri, double rj)
+{
+    return 2.0 * ri * rj / (ri + rj);
+}
+inline double willettEffectiveRadiusWall(double ri)
+{
+    return 2.0 * ri;
+}
+
+// Rupture distance, eq. 8: r_eff (1 + theta/2) [ (V/r^3)^(1/3) + 0.1 (V/r^3)^(2/3) ],
+// theta in radians. Zero for V_b = 0.
+inline double willettRuptureDistance(double rEff, double vb, double theta)
+{
+    const double x = std::cbrt(vb) / rEff;  // (V_b / r_eff^3)^(1/3)
+    return rEff * (1.0 + 0.5 * theta) * (x + 0.1 * x * x);
+}
+
+// Constants of a bridge that forms between surfaces with effective radius rEff, liquid volume
+// vb > 0, surface tension gamma and contact angle theta (radians).
+inline WillettBridge willettBridge(double rEff, double vb, double gamma, double theta)
+{
+    WillettBridge b;
+    b.fmax = 2.0 * M_PI * gamma * rEff * std::cos(theta);
+    b.invLength = std::sqrt(rEff / vb);
+    b.sCrit = willettRuptureDistance(rEff, vb, theta);
+    return b;
+}
+
+// Eqs. 7 and 10: -fmax in contact (s <= 0), -fmax / (1 + 1.05 s_hat + 2.5 s_hat^2) on the gap
+// 0 < s <= s_crit, zero beyond (the caller then ruptures the bridge).
+inline double willettForce(const WillettBridge &b, double s)
+{
+    if (s <= 0.0) return -b.fmax;
+    if (s > b.sCrit) return 0.0;
+    const double sh = s * b.invLength;
+    return -b.fmax / (1.0 + sh * (1.05 + 2.5 * sh));
+}
+
+// Work to pull a bridge from contact to rupture, integral of |f| ds over 0..s_crit. With
+// s_hat = s sqrt(r/V): fmax sqrt(V/r) * int_0^u dx / (1 + 1.05 x + 2.5 x^2), u = s_crit sqrt(r/V),
+// whose discriminant 4*2.5 - 1.05^2 > 0 gives the arctan form.
+inline double willettWork(const WillettBridge &b)
+{
+    const double rootD = std::sqrt(4.0 * 2.5 - 1.05 * 1.05);
+    const double u = b.sCrit * b.invLength;
+    const double integral =
+        (2.0 / rootD) * (std::atan((2.0 * 2.5 * u + 1.05) / rootD) - std::atan(1.05 / rootD));
+    return b.fmax * integral / b.invLength;
+}
+
+} // namespace laws
+} // namespace wetgran
+
+#endif

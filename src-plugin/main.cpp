@@ -1,0 +1,36 @@
+// The plugin-enabled `liggghts`: the stock LIGGGHTS driver (same command line, same output),
+// linked with this package's models, which register themselves during static initialization.
+//
+// One difference on purpose: stdout is line-buffered. The stock binary's stdout is fully
+// buffered when piped or redirected, and Error::one() calls MPI_Abort, which kills the process
+// before the buffer (holding the ERROR line) is written.
+#include <mpi.h>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include "lammps.h"
+#include "input.h"
+#include "signal_handling.h"
+
+int main(int argc, char **argv)
+{
+    std::setvbuf(stdout, NULL, _IOLBF, 0);
+    std::setvbuf(stderr, NULL, _IONBF, 0);
+
+    // As LIGGGHTS' own main(): SIGINT/SIGTERM ask for a clean stop, SIGUSR1 for a restart file.
+    struct sigaction stop_action, usr1_action;
+    std::memset(&stop_action, 0, sizeof(stop_action));
+    std::memset(&usr1_action, 0, sizeof(usr1_action));
+    stop_action.sa_handler = LAMMPS_NS::SignalHandler::int_handler;
+    sigaction(SIGINT, &stop_action, NULL);
+    sigaction(SIGTERM, &stop_action, NULL);
+    usr1_action.sa_handler = LAMMPS_NS::SignalHandler::usr1_handler;
+    sigaction(SIGUSR1, &usr1_action, NULL);
+
+    MPI_Init(&argc, &argv);
+    LAMMPS_NS::LAMMPS *lammps = new LAMMPS_NS::LAMMPS(argc, argv, MPI_COMM_WORLD);
+    lammps->input->file();
+    delete lammps;
+    MPI_Finalize();
+    return 0;
+}

@@ -42,14 +42,18 @@ def linear_irreversible_work(f0, kc):
     return 0.5 * f0 * f0 / kc
 
 
-def expected_force(delta, kn, law):
+def expected_force(delta, kn, law, wall=False):
     """Normal force along a path of overlaps delta (time order matters: the bond is history).
 
     kn: linear contact stiffness (no damping). law: dict with 'style' 'linear/irreversible'
-    (f0, kc) or 'willett/capillary' (r_eff, vb, gamma, theta). Returns (force, bonded) arrays.
+    (f0, kc) or 'willett/capillary' (r_eff, vb, gamma, theta). wall: LIGGGHTS counts a wall as
+    touched at delta = 0 (gap <= 0), a pair only at delta > 0.
+    Returns arrays (force, cohesive part of it, bonded, distance of delta to the nearest
+    discontinuity of the law: contact at 0, rupture at -f0/k_c or -s_crit).
     """
     delta = np.asarray(delta, dtype=float)
     force = np.zeros_like(delta)
+    cohesive = np.zeros_like(delta)
     bonded = np.zeros(delta.shape, dtype=bool)
     bond = False
     willett = law["style"] == "willett/capillary"
@@ -57,18 +61,21 @@ def expected_force(delta, kn, law):
         fmax = willett_fmax(law["r_eff"], law["gamma"], law["theta"])
         s_crit = willett_rupture_distance(law["r_eff"], law["vb"], law["theta"])
         wet = law["vb"] > 0
+    rupture = s_crit if willett else law["f0"] / law["kc"]
     for k, d in enumerate(delta):  # a path of a few 10^4 samples: a loop is clear and fast enough
-        if d > 0:
+        if d > 0 or (wall and d == 0):
             bond = bond or (wet if willett else True)
-            cohesive = (-fmax if willett else -law["f0"]) if bond else 0.0
-            force[k] = kn * d + cohesive
+            cohesive[k] = (-fmax if willett else -law["f0"]) if bond else 0.0
+            force[k] = kn * d + cohesive[k]
         elif bond:
             if willett:
                 bond = -d <= s_crit
-                force[k] = willett_gap_force(-d, law["r_eff"], law["vb"], law["gamma"], law["theta"]) if bond else 0.0
+                cohesive[k] = willett_gap_force(-d, law["r_eff"], law["vb"], law["gamma"], law["theta"]) if bond else 0.0
             else:
                 f = -law["f0"] - law["kc"] * d
                 bond = f < 0
-                force[k] = f if bond else 0.0
+                cohesive[k] = f if bond else 0.0
+            force[k] = cohesive[k]
         bonded[k] = bond
-    return force, bonded
+    to_jump = np.minimum(np.abs(delta), np.abs(delta + rupture))
+    return force, cohesive, bonded, to_jump

@@ -1,0 +1,180 @@
+#!/usr/bin/env python3
+"""Runs the verification decks of this directory through the plugin-enabled LIGGGHTS and checks
+them against the closed forms: force-separation curves (two particles, a primitive plane wall,
+an STL mesh wall) and the energy lost in free collisions. Writes, into --out, the curves, the
+plots (PNG) and summary.json / summary.md.
+
+    python3 inputs/verify/run_cases.py --liggghts build/liggghts --out runs/verify
+
+The deck tests (tests/decks) use the same functions.
+"""
+import argparse
+import json
+import os
+import shutil
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, ROOT)
+
+from postproc import cohesion_laws, force_curve  # noqa: E402
+
+# The paper's parameters (WCPT7 2014, secs. 4.3-5.1) and the decks' defaults.
+LINEAR_IRREVERSIBLE = {"cohesion": "linear_irreversible", "f0": 0.0013, "kc": 50.0}
+WILLETT = {"cohesion": "willett", "Vb": 42e-12, "gamma": 0.020, "theta": 20.0}
+DECK_DEFAULTS = {"kn": 100.0, "r1": 1.0e-3, "r2": 1.0e-3, "dt": 1.0e-6}
+DECK_VARS = ("cohesion", "target", "r1", "r2", "kn", "dt", "f0", "kc", "Vb", "gamma", "theta")
+
+
+def case(model, target, **overrides):
+    c = dict(DECK_DEFAULTS, target=target, **model)
+    c.update(overrides)
+    c["name"] = "{}-{}-r{:g}-{:g}".format(c["cohesion"], target, c["r1"] * 1e3, c["r2"] * 1e3)
+    return c
+
+
+def curve_cases():
+    """Both styles against two particles (equal and unequal radii), a plane and a mesh wall."""
+    cases = []
+    for model in (LINEAR_IRREVERSIBLE, WILLETT):
+        cases.append(case(model, "pair"))
+        cases.append(case(model, "pair", r1=1.4e-3, r2=0.75e-3))
+        cases.append(case(model, "plane"))
+        cases.append(case(model, "mesh"))
+    return cases
+
+
+def mpi_command(nprocs):
+    """mpirun for nprocs ranks, allowed as root and on fewer cores (CI runs as root on 2)."""
+    return ["mpirun", "-np", str(nprocs), "--oversubscribe"]
+
+
+def mpi_env():
+    env = dict(os.environ)
+    env.setdefault("OMPI_ALLOW_RUN_AS_ROOT", "1")
+    env.setdefault("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
+    env.setdefault("OMPI_MCA_rmaps_base_oversubscribe", "1")
+    return env
+
+
+def run_deck(liggghts, deck, variables, workdir, nprocs=1, check=True):
+    """Runs one deck; returns the CompletedProcess (stdout and stderr together in .stdout)."""
+    os.makedirs(workdir, exist_ok=True)
+    cmd = [liggghts, "-in", os.path.join(HERE, deck), "-log", os.path.join(workdir, "log.liggghts"),
+           "-var", "here", HERE]
+    for key, value in variables.items():
+        cmd += ["-var", key, str(value)]
+    if nprocs > 1:
+        cmd = mpi_command(nprocs) + cmd
+    proc = subprocess.run(cmd, cwd=workdir, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                          text=True, env=mpi_env())
+    if check and proc.returncode != 0:
+        raise RuntimeError("{} failed ({}):\n{}".format(" ".join(cmd), proc.returncode,
+                                                        proc.stdout[-3000:]))
+    return proc
+
+
+def run_force_curve(liggghts, c, workdir, nprocs=1, **extra):
+    """Runs in.force_curve for case c; returns the path of the curve file."""
+    out = os.path.join(workdir, c["name"] + ".txt")
+    variables = {k: c[k] for k in DECK_VARS if k in c}
+    variables.update(extra)
+    variables["out"] = out
+    run_deck(liggghts, "in.force_curve", variables, workdir, nprocs)
+    return out
+
+
+def collision_work(c):
+    """Closed-form adhesive work of one separation for a head-on collision case."""
+    if c["cohesion"] == "linear_irreversible":
+        return cohesion_laws.linear_irreversible_work(c["f0"], c["kc"])
+    r_eff = cohesion_laws.effective_radius(c["r1"], c["r2"])
+    return cohesion_laws.willett_work(r_eff, c["Vb"], c["gamma"], c["theta"])
+
+
+def run_collision(liggghts, c, dt, workdir):
+    """Runs in.collision; returns (kinetic energy lost, closed-form work, final gap)."""
+    out = os.path.join(workdir, "{}-collision-dt{:g}.txt".format(c["cohesion"], dt))
+    variables = {k: c[k] for k in DECK_VARS if k in c and k != "target"}
+    variables.update(dt=dt, out=out)
+    run_deck(liggghts, "in.collision", variables, workdir)
+    with open(out) as f:
+        _, ke0, ke1, gap = (float(x) for x in f.read().split())
+    return ke0 - ke1, collision_work(c), gap
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--liggghts", default=os.path.join(ROOT, "build", "liggghts"),
+                        help="plugin-enabled LIGGGHTS executable (default: build/liggghts)")
+    parser.add_argument("--out", default=os.path.join(ROOT, "runs", "verify"), help="output directory")
+    args = parser.parse_args(argv)
+
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    if os.path.isdir(args.out):
+        shutil.rmtree(args.out)
+    os.makedirs(args.out)
+    summary = {"curves": [], "collisions": []}
+    start = time.time()
+
+    cases = curve_cases()
+    fig, axes = plt.subplots(2, 4, figsize=(18, 8))
+    for k, c in enumerate(cases):
+        print("[{}/{}] force curve {}".format(k + 1, len(cases), c["name"]), flush=True)
+        table = force_curve.compare(force_curve.load_curve(run_force_curve(args.liggghts, c, args.out)), c)
+        smooth = table[table["smooth"]]
+        worst = float(smooth["rel_err"].max())
+        summary["curves"].append({"case": c["name"], "samples": len(table), "max_rel_err": worst,
+                                  "samples_at_jumps": int((~table["smooth"]).sum()),
+                                  "bonded_samples": int(table["bonded"].sum())})
+        force_curve.plot_curve(axes.flat[k], table, "{}\nmax rel. error {:.1e}".format(c["name"], worst))
+    fig.suptitle("Force-separation curves through LIGGGHTS against the closed forms (WCPT7 eqs. 5-10)")
+    fig.tight_layout()
+    fig.savefig(os.path.join(args.out, "force_curves.png"), dpi=110)
+
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    for model in (LINEAR_IRREVERSIBLE, WILLETT):
+        c = case(model, "pair")
+        dts, errors = [], []
+        for dt in (4e-6, 2e-6, 1e-6, 5e-7, 2.5e-7):
+            print("collision {} dt {:g}".format(c["cohesion"], dt), flush=True)
+            lost, work, gap = run_collision(args.liggghts, c, dt, args.out)
+            dts.append(dt)
+            errors.append(abs(lost - work) / work)
+            summary["collisions"].append({"cohesion": c["cohesion"], "dt": dt, "energy_lost": lost,
+                                          "closed_form_work": work, "rel_err": errors[-1]})
+        ax.loglog(dts, errors, "o-", label=c["cohesion"])
+    ax.set_xlabel("time step [s]")
+    ax.set_ylabel("|energy lost - adhesive work| / work")
+    ax.set_title("Free head-on collision, undamped: energy balance")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(os.path.join(args.out, "collision_energy.png"), dpi=110)
+
+    summary["wall_time_s"] = time.time() - start
+    with open(os.path.join(args.out, "summary.json"), "w") as f:
+        json.dump(summary, f, indent=2)
+    lines = ["# Verification of the cohesion styles", "",
+             "Force-separation curves: relative error where the law is smooth (samples within 1 pm",
+             "of contact or rupture are counted apart).", "",
+             "| case | samples | bonded | at jumps | max rel. error |", "|---|---|---|---|---|"]
+    lines += ["| {case} | {samples} | {bonded_samples} | {samples_at_jumps} | {max_rel_err:.2e} |".format(**r)
+              for r in summary["curves"]]
+    lines += ["", "| collision | dt [s] | energy lost [J] | closed form [J] | rel. error |", "|---|---|---|---|---|"]
+    lines += ["| {cohesion} | {dt:g} | {energy_lost:.6e} | {closed_form_work:.6e} | {rel_err:.2e} |".format(**r)
+              for r in summary["collisions"]]
+    with open(os.path.join(args.out, "summary.md"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    print("\n".join(lines))
+    print("wrote {} (plots force_curves.png, collision_energy.png) in {:.0f} s".format(args.out, summary["wall_time_s"]))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,1 @@
+"""Post-processing of the package's LIGGGHTS runs (numpy, pandas, matplotlib)."""

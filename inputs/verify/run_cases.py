@@ -63,14 +63,17 @@ def mpi_env():
 def run_deck(liggghts, deck, variables, workdir, nprocs=1, check=True):
     """Runs one deck; returns the CompletedProcess (stdout and stderr together in .stdout)."""
     os.makedirs(workdir, exist_ok=True)
-    cmd = [liggghts, "-in", os.path.join(HERE, deck), "-log", os.path.join(workdir, "log.liggghts"),
-           "-var", "here", HERE]
-    for key, value in variables.items():
-        cmd += ["-var", key, str(value)]
+    cmd = [liggghts, "-in", os.path.join(HERE, deck), "-log", os.path.join(workdir, "log.liggghts")]
+    for key, value in dict({"here": HERE}, **variables).items():
+        # A leading blank keeps LIGGGHTS' command line from reading "-5" as a switch.
+        text = str(value)
+        cmd += ["-var", key, " " + text if text.startswith("-") else text]
     if nprocs > 1:
         cmd = mpi_command(nprocs) + cmd
+    # errors="replace": on one error in ten LIGGGHTS-PUBLIC appends a "tip of the day" read from
+    # a destroyed std::string (Error::all, error_special.h), i.e. a line of random bytes.
     proc = subprocess.run(cmd, cwd=workdir, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                          text=True, env=mpi_env())
+                          text=True, errors="replace", env=mpi_env())
     if check and proc.returncode != 0:
         raise RuntimeError("{} failed ({}):\n{}".format(" ".join(cmd), proc.returncode,
                                                         proc.stdout[-3000:]))
@@ -78,13 +81,20 @@ def run_deck(liggghts, deck, variables, workdir, nprocs=1, check=True):
 
 
 def run_force_curve(liggghts, c, workdir, nprocs=1, **extra):
-    """Runs in.force_curve for case c; returns the path of the curve file."""
+    """Runs in.force_curve for case c; returns (path of the curve file, LIGGGHTS' output)."""
     out = os.path.join(workdir, c["name"] + ".txt")
     variables = {k: c[k] for k in DECK_VARS if k in c}
     variables.update(extra)
     variables["out"] = out
-    run_deck(liggghts, "in.force_curve", variables, workdir, nprocs)
-    return out
+    return out, run_deck(liggghts, "in.force_curve", variables, workdir, nprocs).stdout
+
+
+def bond_range(c):
+    """Largest gap over which a bond of case c pulls (pair target: r_eff of the two radii)."""
+    if c["cohesion"] == "linear_irreversible":
+        return c["f0"] / c["kc"]
+    r_eff = cohesion_laws.effective_radius(c["r1"], c["r2"])
+    return cohesion_laws.willett_rupture_distance(r_eff, c["Vb"], c["theta"])
 
 
 def collision_work(c):
@@ -127,7 +137,7 @@ def main(argv=None):
     fig, axes = plt.subplots(2, 4, figsize=(18, 8))
     for k, c in enumerate(cases):
         print("[{}/{}] force curve {}".format(k + 1, len(cases), c["name"]), flush=True)
-        table = force_curve.compare(force_curve.load_curve(run_force_curve(args.liggghts, c, args.out)), c)
+        table = force_curve.compare(force_curve.load_curve(run_force_curve(args.liggghts, c, args.out)[0]), c)
         smooth = table[table["smooth"]]
         worst = float(smooth["rel_err"].max())
         summary["curves"].append({"case": c["name"], "samples": len(table), "max_rel_err": worst,

@@ -68,7 +68,7 @@ TEST(Willett, RuptureDistanceEq8)
     const double x = std::pow(kVb / std::pow(kReff, 3), 1.0 / 3.0);
     const double expected = kReff * (1 + kTheta / 2) * (x + 0.1 * std::pow(kVb / std::pow(kReff, 3), 2.0 / 3.0));
     EXPECT_NEAR(willettRuptureDistance(kReff, kVb, kTheta), expected, 1e-15 * expected);
-    EXPECT_NEAR(x, 0.31598, 1e-5);  // (42 nl)^(1/3) / 1.1 mm
+    EXPECT_NEAR(x, 0.31600, 1e-5);  // (42 nl)^(1/3) / 1.1 mm
 }
 
 TEST(Willett, ValuesAtChosenSeparations)
@@ -104,8 +104,10 @@ TEST(Willett, VolumeToZeroLimit)
         EXPECT_DOUBLE_EQ(b.fmax, willettBridge(kReff, kVb, kGamma, kTheta).fmax);
         EXPECT_TRUE(std::isfinite(willettWork(b)));
     }
-    EXPECT_LT(previous, 1e-6 * kReff);
-    EXPECT_LT(willettWork(willettBridge(kReff, 1e-21, kGamma, kTheta)), 1e-6 * willettWork(willettBridge(kReff, kVb, kGamma, kTheta)));
+    // s_crit -> (1 + theta/2) V^(1/3) and the work -> 0 like sqrt(V) as V -> 0.
+    EXPECT_NEAR(previous / std::cbrt(1e-21), 1 + kTheta / 2, 1e-3);
+    EXPECT_LT(willettWork(willettBridge(kReff, 1e-21, kGamma, kTheta)),
+              1e-4 * willettWork(willettBridge(kReff, kVb, kGamma, kTheta)));
     EXPECT_EQ(willettRuptureDistance(kReff, 0.0, kTheta), 0.0);  // V_b = 0: dry, finite
 }
 

@@ -1,0 +1,41 @@
+# C++ unit tests of the force laws (GoogleTest) and the deck tests through build/liggghts
+# (pytest, run by CTest, one CTest test per file).
+
+find_package(GTest REQUIRED)
+add_executable(test_laws unit/test_laws.cpp)
+target_link_libraries(test_laws PRIVATE wetgran_laws GTest::gtest_main)
+include(GoogleTest)
+gtest_discover_tests(test_laws)
+
+# The interpreter that imports numpy, pandas and pytest: Debian's /usr/bin/python3 first
+# (a pyenv python3 on PATH does not see Debian's python3-* packages).
+set(_candidates /usr/bin/python3)
+find_program(_path_python NAMES python3)
+list(APPEND _candidates ${_path_python})
+set(WETGRAN_PYTHON "" CACHE FILEPATH "Python 3 with numpy, pandas, matplotlib and pytest")
+if(NOT WETGRAN_PYTHON)
+    foreach(candidate IN LISTS _candidates)
+        execute_process(COMMAND ${candidate} -c "import numpy, pandas, matplotlib, pytest"
+                        RESULT_VARIABLE bad OUTPUT_QUIET ERROR_QUIET)
+        if(bad EQUAL 0)
+            set(WETGRAN_PYTHON "${candidate}" CACHE FILEPATH "" FORCE)
+            break()
+        endif()
+    endforeach()
+endif()
+if(NOT WETGRAN_PYTHON)
+    message(FATAL_ERROR "no python3 imports numpy, pandas, matplotlib and pytest: "
+                        "apt-get install python3-numpy python3-pandas python3-matplotlib python3-pytest")
+endif()
+message(STATUS "deck tests use ${WETGRAN_PYTHON}")
+
+file(GLOB deck_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/decks/test_*.py")
+foreach(test_file IN LISTS deck_tests)
+    get_filename_component(name "${test_file}" NAME_WE)
+    add_test(NAME decks.${name}
+             COMMAND ${WETGRAN_PYTHON} -m pytest -q -p no:cacheprovider "${test_file}"
+             WORKING_DIRECTORY "${CMAKE_SOURCE_DIR}")
+    set_tests_properties(decks.${name} PROPERTIES
+        ENVIRONMENT "WETGRAN_LIGGGHTS=$<TARGET_FILE:liggghts>"
+        TIMEOUT 900)
+endforeach()

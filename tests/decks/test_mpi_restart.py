@@ -1,9 +1,6 @@
 """The same two-particle curve under `mpirun -np 2` with the pair straddling the processor
-boundary, and across write_restart/read_restart in the middle of a bond."""
-import os
-import shutil
-import subprocess
-
+boundary or migrating across it while bonded, and across write_restart/read_restart in the
+middle of a bond."""
 import numpy as np
 import pytest
 
@@ -17,19 +14,27 @@ def _ids(models):
     return [m["cohesion"] for m in models]
 
 
-@pytest.mark.skipif(shutil.which("mpirun") is None, reason="needs mpirun (openmpi-bin)")
 @pytest.mark.parametrize("model", MODELS, ids=_ids(MODELS))
-def test_two_ranks_give_the_same_curve(liggghts, tmp_path, model):
+@pytest.mark.parametrize("layout", ["straddle", "migrate"])
+def test_two_ranks_give_the_same_curve(liggghts, tmp_path, model, layout):
     case = run_cases.case(model, "pair", r1=1.4e-3, r2=0.75e-3)
     serial, _ = run_cases.run_force_curve(liggghts, case, str(tmp_path / "serial"))
-    # Grid 1 1 2 splits the box at z = 0: the target particle (below) and the mover (above)
-    # live on different ranks and see each other as ghosts.
+    # Grid 1 1 2 splits the box at z = zshift. straddle: at z = 0, the target particle (below)
+    # and the mover (above) live on different ranks for the whole run and see each other as
+    # ghosts. migrate: half-way into the bond's range above the target, so the mover crosses to
+    # the target's rank, with its bond, while bonded, and back.
+    zshift = 0.0 if layout == "straddle" else case["r2"] + 0.5 * run_cases.bond_range(case)
     parallel, output = run_cases.run_force_curve(liggghts, case, str(tmp_path / "mpi"), nprocs=2,
-                                                 procs="1 1 2")
+                                                 procs="1 1 2", zshift=zshift)
     assert "1 by 1 by 2 MPI processor grid" in output
     a, b = force_curve.load_curve(serial), force_curve.load_curve(parallel)
     assert len(a) == len(b)
     np.testing.assert_array_equal(a.to_numpy(), b.to_numpy())
+    if layout == "migrate":  # the mover did cross the split while bonded
+        table = force_curve.compare(a, case)
+        z = a["z_mover"].to_numpy()
+        crossing = np.flatnonzero(np.diff(np.sign(z - zshift)) != 0)
+        assert table["bonded"].iloc[crossing].sum() >= 2
 
 
 @pytest.mark.parametrize("model", MODELS, ids=_ids(MODELS))

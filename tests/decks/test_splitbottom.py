@@ -1,0 +1,159 @@
+"""The split-bottom deck (inputs/in.splitbottom) on the `tiny` scene: a packing filled once,
+then every model sheared from it; the same under mpirun -np 2; bad -var values."""
+import json
+import os
+import re
+import subprocess
+
+import numpy as np
+import pytest
+
+import run_cases
+from postproc import dumps, shear_profile
+
+INPUTS = os.path.join(run_cases.ROOT, "inputs")
+MODELS = ["dry", "linear_irreversible", "willett", "sjkr", "easo", "luding"]
+
+
+def run_splitbottom(liggghts, workdir, nprocs=1, check=True, **variables):
+    cmd = [liggghts, "-in", os.path.join(INPUTS, "in.splitbottom"), "-log", "none",
+           "-var", "here", INPUTS]
+    for key, value in variables.items():
+        text = str(value)
+        cmd += ["-var", key, " " + text if text.startswith("-") else text]
+    if nprocs > 1:
+        cmd = run_cases.mpi_command(nprocs) + cmd
+    proc = subprocess.run(cmd, cwd=str(workdir), stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                          text=True, errors="replace", env=run_cases.mpi_env())
+    if check:
+        assert proc.returncode == 0, proc.stdout[-3000:]
+    return proc.stdout
+
+
+def read_dump(path):
+    """Columns by header name (postproc.dumps), as {name: array}."""
+    frame = dumps.read_dump(path)
+    return {name: frame[name].to_numpy() for name in frame.columns}
+
+
+def snapshots(out, prefix):
+    return dumps.snapshot_files(out, prefix + ".*.dump")
+
+
+@pytest.fixture(scope="module")
+def packing(liggghts, tmp_path_factory):
+    """The tiny scene's settled packing, filled once (dry) for all models."""
+    work = tmp_path_factory.mktemp("splitbottom")
+    output = run_splitbottom(liggghts, work, scene="tiny", model="dry", out=work / "fill_run",
+                             packing_dir=work / "packings")
+    assert "packing written to" in output
+    n_grains = int(re.search(r"(\d+) atoms\n", open(work / "packings" / "tiny.data").read()).group(1))
+    return work, n_grains
+
+
+def check_run(out, n_grains):
+    info = json.load(open(os.path.join(out, "run_info.json")))
+    for key in ("scene", "model", "geometry", "f_rot", "density", "mean_radius", "dt", "window"):
+        assert key in info
+    parts = snapshots(out, "particles")
+    contacts = snapshots(out, "contacts")
+    walls = snapshots(out, "wall_contacts")
+    n_expected = int(round((info["window"][1] - info["window"][0]) / info["dt_out"])) + 1
+    assert len(parts) == len(contacts) == len(walls) == n_expected
+
+    omega = 2 * np.pi * info["f_rot"]
+    R_s = info["geometry"]["R_s"]
+    for path in parts:
+        p = read_dump(path)
+        assert len(p["id"]) == n_grains  # no grain lost
+        values = np.column_stack(list(p.values()))
+        assert np.isfinite(values).all()
+        # Glued grains outside R_s turn rigidly with the ring: v = omega z x r.
+        r = np.hypot(p["x"], p["y"])
+        ring = (p["type"] == 2) & (r > R_s)
+        assert ring.sum() > 50
+        # (dumps print 6 significant digits)
+        np.testing.assert_allclose(p["vx"][ring], -omega * p["y"][ring], rtol=2e-5, atol=1e-9)
+        np.testing.assert_allclose(p["vy"][ring], omega * p["x"][ring], rtol=2e-5, atol=1e-9)
+        fixed = (p["type"] == 2) & (r < R_s - 2 * info["r_max"])
+        assert np.all(p["vx"][fixed] == 0) and np.all(p["vy"][fixed] == 0)
+    for path in contacts:
+        c = read_dump(path)
+        assert len(c) == len(info["contact_columns"])
+        assert len(c["c_pgl[1]"]) > 100
+    for path in walls:
+        w = read_dump(path)
+        assert len(w) == len(info["wall_contact_columns"])
+    return info
+
+
+def probe_ratio(output):
+    """Last value of the thermo column c_w_probe: omega of the free grains above the ring."""
+    rows = re.findall(r"^\s+\d+\s+[-\d.e+]+\s+[-\d.e+]+\s+\d+\s+\d+\s+([-\d.e+]+)\s*$", output, re.M)
+    return float(rows[-1])
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_every_model_shears_the_tiny_scene(liggghts, packing, model):
+    work, n_grains = packing
+    out = work / model
+    output = run_splitbottom(liggghts, work, scene="tiny", model=model, fill=0, out=out,
+                             packing_dir=work / "packings")
+    assert "whitelist" not in output
+    info = check_run(str(out), n_grains)
+    # The glued bottom drags the grains above it (friction 0.01 alone would not).
+    assert probe_ratio(output) > 0.7
+    if model == "dry":  # the angular-velocity field: still at the inner wall, turning outside
+        field = shear_profile.omega_field(str(out))
+        low = field[(field["z"] < 5e-3) & (field["n_samples"] > 20)]
+        g = info["geometry"]
+        assert low[low["r"] < g["R_i"] + 4e-3]["omega_ratio"].mean() < 0.2
+        assert low[low["r"] > g["R_s"] + 3e-3]["omega_ratio"].mean() > 0.7
+        band = shear_profile.fit_shear_band(field, g)
+        assert len(band) >= 2 and band["R_c"].between(g["R_i"], g["R_o"]).all()
+
+
+def test_glued_grains_stay_out_of_wall_contacts(liggghts, packing):
+    """Pins LIGGGHTS' mesh neighbour-list group rule that shear.in relies on."""
+    work, _ = packing
+    out = work / "dry"
+    if not os.path.isdir(out):
+        run_splitbottom(liggghts, work, scene="tiny", model="dry", fill=0, out=out,
+                        packing_dir=work / "packings")
+    p = read_dump(snapshots(str(out), "particles")[-1])
+    types = dict(zip(p["id"].astype(int), p["type"].astype(int)))
+    w = read_dump(snapshots(str(out), "wall_contacts")[-1])
+    info = json.load(open(os.path.join(out, "run_info.json")))
+    ids = w["c_wgl[{}]".format(info["wall_contact_columns"].index("id") + 1)].astype(int)
+    assert all(types[i] == 1 for i in ids)
+
+
+@pytest.mark.parametrize("model", ["dry", "willett"])
+def test_two_ranks(liggghts, packing, model):
+    work, n_grains = packing
+    out = work / (model + "_mpi")
+    output = run_splitbottom(liggghts, work, nprocs=2, scene="tiny", model=model, fill=0, out=out,
+                             packing_dir=work / "packings")
+    assert "MPI processor grid" in output and "1 by 1 by 1 MPI processor grid" not in output
+    check_run(str(out), n_grains)
+    assert probe_ratio(output) > 0.7
+
+
+BAD = [
+    ({"r_min": -1e-3}, "need 0 < r_min <= r_max"),
+    ({"R_s": 0.01}, "need 0 < R_i < R_s < R_o"),
+    ({"R_s": 0.2}, "need 0 < R_i < R_s < R_o"),
+    ({"R_i": -0.01}, "need 0 < R_i < R_s < R_o"),
+    ({"f_rot": 0}, "need f_rot > 0"),
+    ({"model": "nosuchmodel"}, "models/nosuchmodel.in"),
+    ({"scene": "nosuchscene"}, "scenes/nosuchscene.in"),
+]
+
+
+@pytest.mark.parametrize("override,message", BAD, ids=["-".join(map(str, o.items())) for o, _ in BAD])
+def test_bad_var_stops_before_any_run(liggghts, tmp_path, override, message):
+    variables = dict(scene="tiny", out=tmp_path / "out", packing_dir=tmp_path / "packings")
+    variables.update(override)
+    output = run_splitbottom(liggghts, tmp_path, check=False, **variables)
+    assert "ERROR" in output and message in output, output[-2000:]
+    assert "Setting up run" not in output

@@ -4,7 +4,7 @@
 #     LIGGGHTS against the closed forms)  -> runs/verify/ (force_curves.png, summary.md)
 #  2. the demo split-bottom scene (inputs/in.splitbottom, model dry, 2 MPI ranks; the settled
 #     packing is kept in runs/packings/ and reused next time) -> runs/demo_dry/
-#  3. its shear band (angular velocity field, erf fits) -> runs/demo_dry/analysis/
+#  3. its coarse-graining (fields, shear band, yield locus) -> runs/post/demo_dry/
 # Environment: MODEL (default dry), NP (MPI ranks, default 2), SCENE (default demo).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -23,9 +23,9 @@ start=$(date +%s)
 (cd "$root/inputs" && mpirun -np "$np" --oversubscribe "$root/build/liggghts" -in in.splitbottom \
     -var scene "$scene" -var model "$model" -var fill "$fill" -var out "$out" \
     -var packing_dir "$root/runs/packings" -log "$out.log") | grep --line-buffered -E "^in.splitbottom|ERROR|^ +[0-9]+ +[0-9.e+-]+ +[0-9.e+-]+ " \
-    | awk 'NR % 10 == 1 || /in.splitbottom|ERROR/'
+    | awk 'NR % 10 == 1 || /in.splitbottom|ERROR/ { print; fflush() }'
 echo "main: split-bottom run took $(( $(date +%s) - start )) s"
-(cd "$root" && "$python" -m postproc.shear_profile "$out" --out "$out/analysis")
+(cd "$root" && "$python" -m postproc "$out" --out "$root/runs/post")
 
 cat > "$root/runs/summary.md" <<SUMMARY
 # Main job summary ($(date -u +%Y-%m-%dT%H:%MZ))
@@ -33,7 +33,8 @@ cat > "$root/runs/summary.md" <<SUMMARY
 - Verification of the cohesion styles: runs/verify/summary.md, runs/verify/force_curves.png,
   runs/verify/collision_energy.png
 - Split-bottom ${scene} scene, model ${model}, ${np} MPI ranks: ${out#$root/}/ (dumps, run_info.json),
-  shear band: ${out#$root/}/analysis/shear_band.png and summary.json
+  coarse-grained: runs/post/${scene}_${model}/ (fields.csv, summary.json, fields.png,
+  shear_band.png, yield_locus.png, force_overlap.png)
 
 $(sed -n '1,20p' "$root/runs/verify/summary.md")
 SUMMARY

@@ -78,12 +78,7 @@ def test_bond_beyond_registered_range(liggghts, tmp_path):
     rank that sees it (Error::one, MPI_Abort), not a silently dropped bridge."""
     deck = tmp_path / "in.shrink"
     deck.write_text("""
-atom_style granular
-atom_modify map array
-boundary f f f
-newton off
-communicate single vel yes
-units si
+include {setup}
 region box block -0.01 0.01 -0.01 0.01 -0.01 0.01 units box
 create_box 1 box
 neighbor 2e-4 bin
@@ -107,7 +102,7 @@ run 0
 set atom * diameter 2e-5
 set atom 1 vz 0.5
 run 20000 pre no
-""")
+""".format(setup=run_cases.GRANULAR_SETUP))
     import subprocess
     proc = subprocess.run([liggghts, "-in", str(deck), "-log", "none"], cwd=str(tmp_path),
                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,

@@ -6,10 +6,11 @@ import re
 import subprocess
 
 import numpy as np
+import pandas as pd
 import pytest
 
 import run_cases
-from postproc import dumps, shear_profile
+from postproc import cli, read
 
 INPUTS = os.path.join(run_cases.ROOT, "inputs")
 MODELS = ["dry", "linear_irreversible", "willett", "sjkr", "easo", "luding"]
@@ -32,12 +33,12 @@ def run_splitbottom(liggghts, workdir, nprocs=1, check=True, **variables):
 
 def read_dump(path):
     """Columns by header name (postproc.dumps), as {name: array}."""
-    frame = dumps.read_dump(path)
+    frame = read.read_dump(path)
     return {name: frame[name].to_numpy() for name in frame.columns}
 
 
 def snapshots(out, prefix):
-    return dumps.snapshot_files(out, prefix + ".*.dump")
+    return read.snapshot_files(out, prefix + ".*.dump")
 
 
 @pytest.fixture(scope="module")
@@ -103,14 +104,23 @@ def test_every_model_shears_the_tiny_scene(liggghts, packing, model):
     info = check_run(str(out), n_grains)
     # The glued bottom drags the grains above it (friction 0.01 alone would not).
     assert probe_ratio(output) > 0.7
-    if model == "dry":  # the angular-velocity field: still at the inner wall, turning outside
-        field = shear_profile.omega_field(str(out))
-        low = field[(field["z"] < 5e-3) & (field["n_samples"] > 20)]
+    if model == "dry":  # postproc on a real LIGGGHTS dump
+        post = work / "post"
+        cli.main([str(out), "--out", str(post)])
+        table = pd.read_csv(post / model / "fields.csv")
+        summary = json.load(open(post / model / "summary.json"))
+        for png in ("fields.png", "shear_band.png", "force_overlap.png", "yield_locus.png"):
+            assert os.path.getsize(post / model / png) > 10000
         g = info["geometry"]
-        assert low[low["r"] < g["R_i"] + 4e-3]["omega_ratio"].mean() < 0.2
-        assert low[low["r"] > g["R_s"] + 3e-3]["omega_ratio"].mean() > 0.7
-        band = shear_profile.fit_shear_band(field, g)
-        assert len(band) >= 2 and band["R_c"].between(g["R_i"], g["R_o"]).all()
+        low = table[(table["z"] < 5e-3) & (table["n_samples"] > 20)]
+        omega = low["omega"] / (2 * np.pi * info["f_rot"])
+        assert omega[low["r"] < g["R_i"] + 4e-3].mean() < 0.2  # still at the inner wall
+        assert omega[low["r"] > g["R_s"] + 3e-3].mean() > 0.7  # turning above the ring
+        assert (table["p"].dropna() > 0).mean() > 0.9  # compressed almost everywhere
+        mass = summary["inputs"]["mass_check"]
+        assert mass["field_integral"] == pytest.approx(mass["grains_on_grid"], rel=1e-9)
+        band = summary["shear_band"]
+        assert len(band) >= 2 and all(g["R_i"] < b["R_c"] < g["R_o"] for b in band)
 
 
 def test_glued_grains_stay_out_of_wall_contacts(liggghts, packing):
@@ -157,3 +167,13 @@ def test_bad_var_stops_before_any_run(liggghts, tmp_path, override, message):
     output = run_splitbottom(liggghts, tmp_path, check=False, **variables)
     assert "ERROR" in output and message in output, output[-2000:]
     assert "Setting up run" not in output
+
+
+def test_vtk_output(liggghts, packing):
+    work, _ = packing
+    out = work / "vtk"
+    run_splitbottom(liggghts, work, scene="tiny", model="dry", fill=0, vtk=1, out=out,
+                    packing_dir=work / "packings")
+    files = os.listdir(out)
+    assert any(f.startswith("particles_") and f.endswith(".vtk") for f in files)
+    assert any(f.startswith("mesh_") and f.endswith(".vtk") for f in files)

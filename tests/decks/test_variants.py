@@ -46,12 +46,7 @@ fix p25 all property/global pullOffForce peratomtypepair 2 0.001 0.001 0.001 0.0
 
 BLOCK = """
 clear
-atom_style granular
-atom_modify map array
-boundary f f f
-newton off
-communicate single vel yes
-units si
+include {setup}
 region box block -0.01 0.01 -0.01 0.01 -0.002 0.01 units box
 create_box 2 box
 neighbor 6e-4 bin
@@ -84,7 +79,7 @@ def variants():
 def test_every_registered_variant_runs_optimized(liggghts, tmp_path):
     models = list(variants())
     deck = tmp_path / "in.variants"
-    deck.write_text("".join(BLOCK.format(properties=PROPERTIES, model=m, mesh=MESH) for m in models))
+    deck.write_text("".join(BLOCK.format(properties=PROPERTIES, model=m, mesh=MESH, setup=run_cases.GRANULAR_SETUP) for m in models))
     proc = subprocess.run([liggghts, "-in", str(deck), "-log", "none"], cwd=str(tmp_path),
                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, errors="replace",
                           env=run_cases.mpi_env())

@@ -1,0 +1,141 @@
+"""Figures of one run (fields, shear band, yield locus, force-overlap scatter) and of several
+runs side by side (WCPT7 2014, Figs. 2-6)."""
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from .fit import erf_profile  # noqa: E402
+
+MAPS = [("solid_fraction", "solid fraction", None), ("density", "density [kg/m^3]", None),
+        ("omega_ratio", "omega / (2 pi f_rot)", (0, 1)), ("strain_rate", "strain rate [1/s]", None),
+        ("p", "pressure p [Pa]", None), ("tau", "|tau| [Pa]", None),
+        ("viscosity", "apparent viscosity |tau|/strain rate (log10) [Pa s]", None),
+        ("inertial_number", "inertial number I (log10)", None)]
+
+
+def _label(info):
+    params = info.get("model_params") or {}
+    extra = " V_b={:g} nl".format(params["V_b"] * 1e12) if "V_b" in params else ""
+    return "{}{}".format(info["model"], extra)
+
+
+def field_maps(fields, band, info, path):
+    g = info["geometry"]
+    def log10(column):
+        return np.log10(fields[column].where(fields[column] > 0))
+    table = fields.assign(omega_ratio=fields["omega"] / (2 * np.pi * info["f_rot"]),
+                          inertial_number=log10("inertial_number"), viscosity=log10("viscosity"))
+    fig, axes = plt.subplots(2, 4, figsize=(20, 8))
+    for ax, (column, title, limits) in zip(axes.flat, MAPS):
+        grid = table.pivot(index="z", columns="r", values=column)
+        kw = {"vmin": limits[0], "vmax": limits[1]} if limits else {}
+        mesh = ax.pcolormesh(grid.columns * 1e3, grid.index * 1e3, grid.to_numpy(), shading="nearest", **kw)
+        fig.colorbar(mesh, ax=ax)
+        if column == "omega_ratio" and len(band):
+            ax.plot(band["R_c"] * 1e3, band["z"] * 1e3, "w-", lw=2)
+            ax.plot((band["R_c"] - band["W"]) * 1e3, band["z"] * 1e3, "w--", lw=1)
+            ax.plot((band["R_c"] + band["W"]) * 1e3, band["z"] * 1e3, "w--", lw=1)
+        ax.axvline(g["R_s"] * 1e3, color="r", lw=1, ls=":")
+        ax.set_title(title, fontsize=10)
+        ax.set_xlabel("r [mm]")
+        ax.set_ylabel("z [mm]")
+    fig.suptitle("{} scene, {}: fields averaged over the angle and t in [{:g}, {:g}] s".format(
+        info["scene"], _label(info), *info["window"]))
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+def shear_band_profiles(fields, band, info, path):
+    g = info["geometry"]
+    fig, ax = plt.subplots(figsize=(7, 5))
+    layers = list(fields.groupby("z"))
+    for z, layer in layers[:: max(1, len(layers) // 6)]:
+        layer = layer[layer["omega"].notna()]
+        line, = ax.plot(layer["r"] * 1e3, layer["omega"] / (2 * np.pi * info["f_rot"]), "o", ms=3,
+                        label="z = {:.1f} mm".format(z * 1e3))
+        fit = band[np.isclose(band["z"], z)]
+        if len(fit):
+            r = np.linspace(g["R_i"], g["R_o"], 200)
+            ax.plot(r * 1e3, erf_profile(r, fit["R_c"].iloc[0], fit["W"].iloc[0]), "-", color=line.get_color(), lw=1)
+    ax.axvline(g["R_s"] * 1e3, color="r", lw=1, ls=":", label="R_s")
+    ax.set_xlabel("r [mm]")
+    ax.set_ylabel("omega / (2 pi f_rot)")
+    ax.set_title("{}: angular velocity and erf fits (eq. 11)".format(_label(info)), fontsize=10)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def force_overlap(contacts, info, path):
+    """Figs. 2-3: normal force against overlap of every pair contact of one snapshot."""
+    fig, ax = plt.subplots(figsize=(7, 5))
+    if contacts is not None and len(contacts):
+        x1 = contacts[["x1", "y1", "z1"]].to_numpy()
+        x2 = contacts[["x2", "y2", "z2"]].to_numpy()
+        n = (x1 - x2) / np.linalg.norm(x1 - x2, axis=1)[:, None]
+        fn = np.einsum("ij,ij->i", contacts[["fx", "fy", "fz"]].to_numpy(), n)
+        keep = fn != 0
+        ax.plot(contacts["delta"].to_numpy()[keep] * 1e6, fn[keep] * 1e3, ".", ms=2, alpha=0.5)
+    ax.axhline(0, color="k", lw=0.5)
+    ax.axvline(0, color="k", lw=0.5)
+    ax.set_xlabel("overlap delta [um]")
+    ax.set_ylabel("normal force [mN] (> 0 repulsive)")
+    ax.set_title("{}: all pair contacts with a force, last snapshot".format(_label(info)), fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def yield_locus(runs, path, rate_threshold):
+    """Figs. 5a/6: |tau| against p of the sheared cells, with the fits of eq. 12."""
+    fig, ax = plt.subplots(figsize=(7, 5))
+    for k, (info, fields, locus) in enumerate(runs):
+        cells = fields[fields["strain_rate"] > rate_threshold]
+        color = "C{}".format(k)
+        ax.plot(cells["p"], cells["tau"], ".", color=color, ms=4, alpha=0.6)
+        if locus.get("mu_m") is not None:
+            p = np.linspace(0, np.nanmax(fields["p"]), 50)
+            ax.plot(p, locus["mu_m"] * p + locus["c"], "-", color=color,
+                    label="{}: mu_m={:.3f}+-{:.3f}, c={:.2f}+-{:.2f} Pa".format(
+                        _label(info), locus["mu_m"], locus["mu_m_err"], locus["c"], locus["c_err"]))
+    ax.set_xlabel("pressure p [Pa]")
+    ax.set_ylabel("shear stress |tau| [Pa]")
+    ax.set_title("yield locus: cells with strain rate > {:g} 1/s".format(rate_threshold), fontsize=10)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def shear_bands(runs, path):
+    """Fig. 4: R_c and R_c -/+ W against height for several runs."""
+    fig, ax = plt.subplots(figsize=(7, 5))
+    for k, (info, band) in enumerate(runs):
+        color = "C{}".format(k)
+        ax.plot(band["R_c"] * 1e3, band["z"] * 1e3, "-", color=color, lw=2, label=_label(info))
+        ax.plot((band["R_c"] - band["W"]) * 1e3, band["z"] * 1e3, "--", color=color, lw=1)
+        ax.plot((band["R_c"] + band["W"]) * 1e3, band["z"] * 1e3, "--", color=color, lw=1)
+    ax.set_xlabel("r [mm]")
+    ax.set_ylabel("z [mm]")
+    ax.set_title("shear band: R_c (solid) and R_c -/+ W (dashed)", fontsize=10)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def cohesion_against_volume(points, path):
+    """Fig. 5b: macroscopic cohesion c against the liquid bridge volume."""
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    vb, c, err = zip(*points)
+    ax.errorbar(np.array(vb) * 1e12, c, yerr=err, fmt="o-")
+    ax.set_xlabel("liquid bridge volume V_b [nl]")
+    ax.set_ylabel("macroscopic cohesion c [Pa]")
+    ax.set_title("c against V_b (eq. 12 fits)", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)

@@ -114,7 +114,8 @@ def snapshots_in_window(run_dir, info, tmin, tmax, progress=None):
                 by_step.setdefault(int(lines[i + 1]), []).append(path)
             except (IndexError, ValueError):
                 raise DumpError("{}: no timestep after 'ITEM: TIMESTEP'".format(path))
-    steps = [s for s in sorted(by_step) if tmin - 1e-12 <= s * info["dt"] <= tmax + 1e-12]
+    slack = 0.5 * info["dt"]  # the window's ends fall on whole steps
+    steps = [s for s in sorted(by_step) if tmin - slack <= s * info["dt"] <= tmax + slack]
     if not steps:
         raise DumpError("{}: no snapshot in the time window [{}, {}] s (steps {}..{} found)".format(
             run_dir, tmin, tmax, min(by_step, default=None), max(by_step, default=None)))

@@ -21,6 +21,18 @@ def _label(info):
     return "{}{}".format(info["model"], extra)
 
 
+def _finish(fig, ax, xlabel, ylabel, title, path, legend=True):
+    """Labels, legend, layout, a PNG, and the figure closed."""
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title, fontsize=10)
+    if legend:
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 def field_maps(fields, band, info, path):
     g = info["geometry"]
     def log10(column):
@@ -61,13 +73,8 @@ def shear_band_profiles(fields, band, info, path):
             r = np.linspace(g["R_i"], g["R_o"], 200)
             ax.plot(r * 1e3, erf_profile(r, fit["R_c"].iloc[0], fit["W"].iloc[0]), "-", color=line.get_color(), lw=1)
     ax.axvline(g["R_s"] * 1e3, color="r", lw=1, ls=":", label="R_s")
-    ax.set_xlabel("r [mm]")
-    ax.set_ylabel("omega / (2 pi f_rot)")
-    ax.set_title("{}: angular velocity and erf fits (eq. 11)".format(_label(info)), fontsize=10)
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    _finish(fig, ax, "r [mm]", "omega / (2 pi f_rot)",
+            "{}: angular velocity and erf fits (eq. 11)".format(_label(info)), path)
 
 
 def force_overlap(contacts, info, path):
@@ -79,15 +86,21 @@ def force_overlap(contacts, info, path):
         n = (x1 - x2) / np.linalg.norm(x1 - x2, axis=1)[:, None]
         fn = np.einsum("ij,ij->i", contacts[["fx", "fy", "fz"]].to_numpy(), n)
         keep = fn != 0
-        ax.plot(contacts["delta"].to_numpy()[keep] * 1e6, fn[keep] * 1e3, ".", ms=2, alpha=0.5)
+        delta = contacts["delta"].to_numpy()[keep] * 1e6
+        ax.plot(delta, fn[keep] * 1e3, ".", ms=2, alpha=0.5)
+        if keep.sum() > 100:  # frame the bulk; say how many lie beyond
+            lo, hi = np.percentile(delta, [0.05, 99.95])
+            flo, fhi = np.percentile(fn[keep] * 1e3, [0.05, 99.95])
+            pad = 0.05 * (hi - lo)
+            ax.set_xlim(lo - pad, hi + pad)
+            ax.set_ylim(flo - 0.05 * (fhi - flo), fhi + 0.05 * (fhi - flo))
+            outside = int(np.sum((delta < lo - pad) | (delta > hi + pad)))
+            ax.text(0.02, 0.95, "{} of {} contacts beyond the frame".format(outside, int(keep.sum())),
+                    transform=ax.transAxes, fontsize=8, va="top")
     ax.axhline(0, color="k", lw=0.5)
     ax.axvline(0, color="k", lw=0.5)
-    ax.set_xlabel("overlap delta [um]")
-    ax.set_ylabel("normal force [mN] (> 0 repulsive)")
-    ax.set_title("{}: all pair contacts with a force, last snapshot".format(_label(info)), fontsize=10)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    _finish(fig, ax, "overlap delta [um]", "normal force [mN] (> 0 repulsive)",
+            "{}: all pair contacts with a force, last snapshot".format(_label(info)), path, legend=False)
 
 
 def yield_locus(runs, path, rate_threshold):
@@ -102,13 +115,8 @@ def yield_locus(runs, path, rate_threshold):
             ax.plot(p, locus["mu_m"] * p + locus["c"], "-", color=color,
                     label="{}: mu_m={:.3f}+-{:.3f}, c={:.2f}+-{:.2f} Pa".format(
                         _label(info), locus["mu_m"], locus["mu_m_err"], locus["c"], locus["c_err"]))
-    ax.set_xlabel("pressure p [Pa]")
-    ax.set_ylabel("shear stress |tau| [Pa]")
-    ax.set_title("yield locus: cells with strain rate > {:g} 1/s".format(rate_threshold), fontsize=10)
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    _finish(fig, ax, "pressure p [Pa]", "shear stress |tau| [Pa]",
+            "yield locus: cells with strain rate > {:g} 1/s".format(rate_threshold), path)
 
 
 def shear_bands(runs, path):
@@ -119,13 +127,7 @@ def shear_bands(runs, path):
         ax.plot(band["R_c"] * 1e3, band["z"] * 1e3, "-", color=color, lw=2, label=_label(info))
         ax.plot((band["R_c"] - band["W"]) * 1e3, band["z"] * 1e3, "--", color=color, lw=1)
         ax.plot((band["R_c"] + band["W"]) * 1e3, band["z"] * 1e3, "--", color=color, lw=1)
-    ax.set_xlabel("r [mm]")
-    ax.set_ylabel("z [mm]")
-    ax.set_title("shear band: R_c (solid) and R_c -/+ W (dashed)", fontsize=10)
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    _finish(fig, ax, "r [mm]", "z [mm]", "shear band: R_c (solid) and R_c -/+ W (dashed)", path)
 
 
 def cohesion_against_volume(points, path):
@@ -133,9 +135,5 @@ def cohesion_against_volume(points, path):
     fig, ax = plt.subplots(figsize=(6, 4.5))
     vb, c, err = zip(*points)
     ax.errorbar(np.array(vb) * 1e12, c, yerr=err, fmt="o-")
-    ax.set_xlabel("liquid bridge volume V_b [nl]")
-    ax.set_ylabel("macroscopic cohesion c [Pa]")
-    ax.set_title("c against V_b (eq. 12 fits)", fontsize=10)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    _finish(fig, ax, "liquid bridge volume V_b [nl]", "macroscopic cohesion c [Pa]",
+            "c against V_b (eq. 12 fits)", path, legend=False)

@@ -1,6 +1,6 @@
 // cohesion linear/irreversible: linear irreversible adhesion (WCPT7 2014, eqs. 5-6).
 // Follows LIGGGHTS' cohesion_model_*.h convention, so this header also drops into a LIGGGHTS
-// source tree (with laws/, cohesion_range.h and property_checks.h beside it).
+// source tree (with laws/, cohesion_range.h, property_checks.h and normal_force.h beside it).
 //
 // Per type pair: maxAdhesiveForce f0 [N] > 0 and adhesionStiffness k_c [N/m] > 0.
 // A pair bonds when it first touches: -f0 is added to the normal force while in contact, and
@@ -20,6 +20,7 @@ COHESION_MODEL(COHESION_LINEAR_IRREVERSIBLE,linear/irreversible,41)
 #include "laws/linear_irreversible.h"
 #include "cohesion_range.h"
 #include "property_checks.h"
+#include "normal_force.h"
 #include <cmath>
 
 namespace wetgran {
@@ -90,8 +91,7 @@ public:
 
         const double fn = -f0;
         if (tangentialReduce_) sidata.Fn += fn;
-        applyNormalForce(sidata.is_wall ? fn * sidata.area_ratio : fn, sidata.en, sidata.is_wall,
-                         i_forces, j_forces);
+        wetgran::addNormalForce(fn, sidata.en, sidata.is_wall, sidata.area_ratio, i_forces, j_forces);
     }
 
     // Not touching: while bonded, -f0 - k_c*delta on the gap branch; past -f0/k_c the bond breaks.
@@ -116,8 +116,7 @@ public:
         scdata.has_force_update = true;
         const double rinv = 1.0 / r;
         const double en[3] = {scdata.delta[0] * rinv, scdata.delta[1] * rinv, scdata.delta[2] * rinv};
-        applyNormalForce(scdata.is_wall ? fn * scdata.area_ratio : fn, en, scdata.is_wall,
-                         i_forces, j_forces);
+        wetgran::addNormalForce(fn, en, scdata.is_wall, scdata.area_ratio, i_forces, j_forces);
     }
 
     inline void endSurfacesIntersect(SurfacesIntersectData &, ForceData &, ForceData &) {}
@@ -127,19 +126,6 @@ public:
 private:
     static constexpr const char *kStyle = "linear/irreversible";
     static constexpr const char *kCaller = "cohesion linear/irreversible";
-
-    static inline void applyNormalForce(double fn, const double *en, bool isWall,
-                                        ForceData &i_forces, ForceData &j_forces)
-    {
-        const double fx = fn * en[0], fy = fn * en[1], fz = fn * en[2];
-        i_forces.delta_F[0] += fx;
-        i_forces.delta_F[1] += fy;
-        i_forces.delta_F[2] += fz;
-        if (isWall) return;
-        j_forces.delta_F[0] -= fx;
-        j_forces.delta_F[1] -= fy;
-        j_forces.delta_F[2] -= fz;
-    }
 
     // The range f0/k_c does not depend on the radii; what LIGGGHTS follows does
     // ((factor - 1) * (r_i + r_j), or * r_i at walls), so the smallest radius decides.

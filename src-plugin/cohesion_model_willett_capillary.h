@@ -1,6 +1,7 @@
 // cohesion willett/capillary: capillary liquid bridge of Willett et al. with a rupture distance
 // (WCPT7 2014, eqs. 7-10). Follows LIGGGHTS' cohesion_model_*.h convention, so this header also
-// drops into a LIGGGHTS source tree (with laws/, cohesion_range.h and property_checks.h beside it).
+// drops into a LIGGGHTS source tree (with laws/, cohesion_range.h, property_checks.h and
+// normal_force.h beside it).
 //
 // Properties: liquidBridgeVolume V_b [m^3] per type pair (>= 0; 0 = dry pair), surfaceTension
 // gamma [N/m] (scalar, > 0), contactAngle theta [degrees] per type (0 <= theta < 90; a pair uses
@@ -20,6 +21,7 @@ COHESION_MODEL(COHESION_WILLETT_CAPILLARY,willett/capillary,42)
 #include "laws/willett.h"
 #include "cohesion_range.h"
 #include "property_checks.h"
+#include "normal_force.h"
 #include <cmath>
 
 namespace wetgran {
@@ -96,8 +98,7 @@ public:
 
         const double fn = -h[1];
         if (tangentialReduce_) sidata.Fn += fn;
-        applyNormalForce(sidata.is_wall ? fn * sidata.area_ratio : fn, sidata.en, sidata.is_wall,
-                         i_forces, j_forces);
+        wetgran::addNormalForce(fn, sidata.en, sidata.is_wall, sidata.area_ratio, i_forces, j_forces);
     }
 
     // Not touching: the bridge pulls with eq. 7 until the gap exceeds s_crit, then breaks.
@@ -121,8 +122,7 @@ public:
         const double fn = wetgran::laws::willettForce(bridge, s);
         const double rinv = 1.0 / r;
         const double en[3] = {scdata.delta[0] * rinv, scdata.delta[1] * rinv, scdata.delta[2] * rinv};
-        applyNormalForce(scdata.is_wall ? fn * scdata.area_ratio : fn, en, scdata.is_wall,
-                         i_forces, j_forces);
+        wetgran::addNormalForce(fn, en, scdata.is_wall, scdata.area_ratio, i_forces, j_forces);
     }
 
     inline void endSurfacesIntersect(SurfacesIntersectData &, ForceData &, ForceData &) {}
@@ -153,19 +153,6 @@ private:
         h[2] = b.invLength;
         h[3] = b.sCrit;
         return true;
-    }
-
-    static inline void applyNormalForce(double fn, const double *en, bool isWall,
-                                        ForceData &i_forces, ForceData &j_forces)
-    {
-        const double fx = fn * en[0], fy = fn * en[1], fz = fn * en[2];
-        i_forces.delta_F[0] += fx;
-        i_forces.delta_F[1] += fy;
-        i_forces.delta_F[2] += fz;
-        if (isWall) return;
-        j_forces.delta_F[0] -= fx;
-        j_forces.delta_F[1] -= fy;
-        j_forces.delta_F[2] -= fz;
     }
 
     // Largest rupture distance relative to what LIGGGHTS follows, at the smallest radius:

@@ -8,7 +8,6 @@
 # liggghts_generate_styles(
 #     LIGGGHTS_INCLUDE_DIR <dir> PLUGIN_DIR <dir> OUT_DIR <dir> LIBRARY <libliggghts.so>)
 # sets in the caller:
-#   WETGRAN_PLUGIN_COHESION_MODELS  constants of the cohesion models found in PLUGIN_DIR
 #   WETGRAN_VARIANT_SOURCES         generated registration sources (one per cohesion model)
 
 set(_WETGRAN_KINDS surface normal tangential cohesion rolling)
@@ -98,7 +97,6 @@ function(liggghts_generate_styles)
         file(CONFIGURE OUTPUT "${ARG_OUT_DIR}/style_${kind}_model.h" CONTENT "${content}")
 
         if(kind STREQUAL "cohesion")
-            set(WETGRAN_PLUGIN_COHESION_MODELS "${OURS_CONSTANTS}" PARENT_SCOPE)
             set(plugin_cohesion_constants "${OURS_CONSTANTS}")
             set(plugin_cohesion_files "${OURS_FILES}")
         endif()

@@ -1,0 +1,99 @@
+#!/usr/bin/env python3
+"""Cost of each contact model in the same settled split-bottom packing, measured as ratios in
+one run: interleaved rounds of short shear runs (default 0.02 s of the demo scene, about 2,500
+steps) for every model on one core, the best loop time of each; and 1 against 2 MPI ranks.
+
+    /usr/bin/python3 bench/model_cost.py --packing runs/packings/demo.data [--rounds 2]
+
+The packing must belong to the scene (written by `in.splitbottom -var scene demo`). Writes
+bench/results/model_cost.csv and .png.
+"""
+import argparse
+import os
+import re
+import subprocess
+import sys
+
+import pandas as pd
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "inputs", "verify"))
+import run_cases  # noqa: E402
+
+CONFIGS = [("dry", {}), ("linear_irreversible", {}), ("willett", {"Vb": 4.2e-12}),
+           ("willett", {"Vb": 42e-12}), ("willett", {"Vb": 130e-12}), ("sjkr", {}), ("easo", {}),
+           ("luding", {})]
+
+
+def run(liggghts, packing, work, model, extra, nprocs, t_shear):
+    name = model + "".join("_{}{:g}".format(k, v * 1e12) for k, v in extra.items())
+    out = os.path.join(work, "{}_np{}".format(name, nprocs))
+    cmd = [liggghts, "-in", os.path.join(ROOT, "inputs", "in.splitbottom"), "-log", "none",
+           "-var", "here", os.path.join(ROOT, "inputs"), "-var", "model", model, "-var", "fill", "0",
+           "-var", "packing", os.path.abspath(packing), "-var", "out", out,
+           "-var", "t_shear", str(t_shear), "-var", "t_avg", str(t_shear / 2), "-var", "dt_out", str(t_shear / 2)]
+    for k, v in extra.items():
+        cmd += ["-var", k, str(v)]
+    if nprocs > 1:
+        cmd = run_cases.mpi_command(nprocs) + cmd
+    text = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                          errors="replace", env=run_cases.mpi_env(), cwd=work).stdout
+    loops = re.findall(r"Loop time of ([\d.e+-]+) on \d+ procs for (\d+) steps with (\d+) atoms", text)
+    neighs = re.findall(r"Ave neighs/atom = ([\d.e+-]+)", text)
+    if not loops:
+        raise RuntimeError("{} failed:\n{}".format(" ".join(cmd), text[-2000:]))
+    seconds, steps, atoms = float(loops[0][0]), int(loops[0][1]), int(loops[0][2])  # before the dumps
+    return {"config": name, "model": model, "nprocs": nprocs, "seconds": seconds, "steps": steps,
+            "grains": atoms, "neighbours_per_grain": float(neighs[0]) if neighs else None,
+            "us_per_grain_step": 1e6 * seconds * nprocs / (steps * atoms)}
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--packing", required=True)
+    p.add_argument("--liggghts", default=os.path.join(ROOT, "build", "liggghts"))
+    p.add_argument("--rounds", type=int, default=2)
+    p.add_argument("--t-shear", type=float, default=0.02)
+    p.add_argument("--out", default=os.path.join(ROOT, "bench", "results"))
+    args = p.parse_args(argv)
+    os.makedirs(args.out, exist_ok=True)
+    work = os.path.join(ROOT, "runs", "bench_model_cost")  # dumps and meshes: not kept in git
+    os.makedirs(work, exist_ok=True)
+    rows = []
+    for k in range(args.rounds):  # interleaved: every model once per round
+        for model, extra in CONFIGS:
+            rows.append(dict(run(args.liggghts, args.packing, work, model, extra, 1, args.t_shear), round=k))
+            print("round {} {:24s} {:.2f} s".format(k, rows[-1]["config"], rows[-1]["seconds"]), flush=True)
+        for model, extra in (("dry", {}), ("willett", {"Vb": 42e-12})):
+            rows.append(dict(run(args.liggghts, args.packing, work, model, extra, 2, args.t_shear), round=k))
+            print("round {} {:24s} {:.2f} s on 2 ranks".format(k, rows[-1]["config"], rows[-1]["seconds"]), flush=True)
+    table = pd.DataFrame(rows)
+    best = table.groupby(["config", "nprocs"], sort=False).agg(
+        seconds=("seconds", "min"), neighbours_per_grain=("neighbours_per_grain", "first"),
+        us_per_grain_step=("us_per_grain_step", "min"), steps=("steps", "first"), grains=("grains", "first")).reset_index()
+    dry1 = best[(best["config"] == "dry") & (best["nprocs"] == 1)]["seconds"].iloc[0]
+    best["ratio_to_dry_1rank"] = best["seconds"] / dry1
+    table.to_csv(os.path.join(args.out, "model_cost_all.csv"), index=False)
+    best.to_csv(os.path.join(args.out, "model_cost.csv"), index=False)
+    print(best.to_string(index=False))
+
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    one = best[best["nprocs"] == 1]
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    ax.bar(one["config"], one["ratio_to_dry_1rank"], color="C0")
+    for x, (r, n) in enumerate(zip(one["ratio_to_dry_1rank"], one["neighbours_per_grain"])):
+        ax.text(x, r + 0.02, "{:.2f}\n{:.1f} nb".format(r, n), ha="center", fontsize=8)
+    ax.axhline(1.0, color="k", lw=0.5)
+    ax.set_ylabel("time per step / dry (one core)")
+    ax.set_title("model cost, demo packing ({} grains, {} steps, best of {})".format(
+        int(one["grains"].iloc[0]), int(one["steps"].iloc[0]), args.rounds), fontsize=10)
+    plt.setp(ax.get_xticklabels(), rotation=30, ha="right", fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(args.out, "model_cost.png"), dpi=110)
+    print("wrote", args.out)
+
+
+if __name__ == "__main__":
+    main()

@@ -57,6 +57,22 @@ def _parse_snapshot(lines, path):
     return kind, step, pd.DataFrame(data.reshape(len(body), len(names)), columns=names)
 
 
+def _steps_in(path):
+    """The timesteps of a dump file, streamed (the index is built without holding the file)."""
+    steps, after_item = [], False
+    with open(path) as f:
+        for line in f:
+            if after_item:
+                try:
+                    steps.append(int(line))
+                except ValueError:
+                    raise DumpError("{}: no timestep after 'ITEM: TIMESTEP'".format(path))
+            after_item = line.startswith("ITEM: TIMESTEP")
+    if not steps:
+        raise DumpError("{}: not a LIGGGHTS dump: no 'ITEM: TIMESTEP' line".format(path))
+    return steps
+
+
 def iter_snapshots(path):
     """Yields (kind, step, frame) for each snapshot in a dump file."""
     with open(path) as f:
@@ -107,13 +123,8 @@ def snapshots_in_window(run_dir, info, tmin, tmax, progress=None):
     of the run with tmin <= t <= tmax (t = step * dt), reading one step at a time."""
     by_step = {}
     for path in snapshot_files(run_dir):
-        with open(path) as f:
-            lines = f.read().splitlines()
-        for i in _snapshot_starts(lines, path):
-            try:
-                by_step.setdefault(int(lines[i + 1]), []).append(path)
-            except (IndexError, ValueError):
-                raise DumpError("{}: no timestep after 'ITEM: TIMESTEP'".format(path))
+        for step in _steps_in(path):
+            by_step.setdefault(step, []).append(path)
     slack = 0.5 * info["dt"]  # the window's ends fall on whole steps
     steps = [s for s in sorted(by_step) if tmin - slack <= s * info["dt"] <= tmax + slack]
     if not steps:

@@ -72,7 +72,12 @@ public:
 
         if (force->cg_active()) error->cg(FLERR, kCaller);
 
-        registerContactRange(registry.min_radius(), maxType);
+        // f0/k_c does not depend on the radii; what LIGGGHTS follows does, so the smallest decides.
+        double **f0 = f0_, **kc = kc_;
+        wetgran::registerBondRange(modify, neighbor, error, kStyle, "range f0/k_c", maxType,
+                                   registry.min_radius(), [f0, kc](int i, int j, bool) {
+                                       return wetgran::laws::linearIrreversibleRange(f0[i][j], kc[i][j]);
+                                   });
     }
 
     // In contact: bond (if new) and add -f0 along the normal.
@@ -126,25 +131,6 @@ public:
 private:
     static constexpr const char *kStyle = "linear/irreversible";
     static constexpr const char *kCaller = "cohesion linear/irreversible";
-
-    // The range f0/k_c does not depend on the radii; what LIGGGHTS follows does
-    // ((factor - 1) * (r_i + r_j), or * r_i at walls), so the smallest radius decides.
-    void registerContactRange(double minRadius, int maxType)
-    {
-        const wetgran::WallTypes walls = wetgran::wallTypes(modify, maxType);
-        const std::vector<bool> &isWall = walls.any;
-        double factor = 1.0;
-        for (int i = 1; i <= maxType; ++i)
-            for (int j = 1; j <= maxType; ++j) {
-                if (isWall[i] && isWall[j]) continue;
-                const double range = wetgran::laws::linearIrreversibleRange(f0_[i][j], kc_[i][j]);
-                const double radsum = (isWall[i] || isWall[j]) ? minRadius : 2.0 * minRadius;
-                factor = std::max(factor, wetgran::contactDistanceFactorFor(range, radsum));
-                if (walls.primitive[j])
-                    wetgran::checkPrimitiveWallRange(neighbor, error, kStyle, "range f0/k_c", range, j);
-            }
-        neighbor->register_contact_dist_factor(factor);
-    }
 
     double **f0_;
     double **kc_;

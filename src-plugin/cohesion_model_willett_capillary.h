@@ -86,7 +86,17 @@ public:
 
         if (force->cg_active()) error->cg(FLERR, kCaller);
 
-        registerContactRange(registry.min_radius(), maxType);
+        // Largest rupture distance at the smallest radius r: two grains (r_eff = r) or one at a
+        // wall (r_eff = 2 r); dry pairs form no bridge.
+        const double rMin = registry.min_radius();
+        wetgran::registerBondRange(modify, neighbor, error, kStyle, "rupture distance", maxType, rMin,
+                                   [this, rMin](int i, int j, bool atWall) {
+                                       if (vb_[i][j] <= 0.0) return 0.0;
+                                       const double rEff = atWall
+                                           ? wetgran::laws::willettEffectiveRadiusWall(rMin)
+                                           : wetgran::laws::willettEffectiveRadius(rMin, rMin);
+                                       return wetgran::laws::willettRuptureDistance(rEff, vb_[i][j], pairTheta(i, j));
+                                   });
     }
 
     // In contact: form the bridge (if new and wet) and add -f_max along the normal.
@@ -153,29 +163,6 @@ private:
         h[2] = b.invLength;
         h[3] = b.sCrit;
         return true;
-    }
-
-    // Largest rupture distance relative to what LIGGGHTS follows, at the smallest radius:
-    // two spheres of r_min (r_eff = r_min, r_i + r_j = 2 r_min) or one at a wall (r_eff = 2 r_min).
-    void registerContactRange(double minRadius, int maxType)
-    {
-        const wetgran::WallTypes walls = wetgran::wallTypes(modify, maxType);
-        const std::vector<bool> &isWall = walls.any;
-        double factor = 1.0;
-        for (int i = 1; i <= maxType; ++i)
-            for (int j = 1; j <= maxType; ++j) {
-                if ((isWall[i] && isWall[j]) || vb_[i][j] <= 0.0) continue;
-                const bool wall = isWall[i] || isWall[j];
-                const double rEff = wall ? wetgran::laws::willettEffectiveRadiusWall(minRadius)
-                                         : wetgran::laws::willettEffectiveRadius(minRadius, minRadius);
-                const double sCrit =
-                    wetgran::laws::willettRuptureDistance(rEff, vb_[i][j], pairTheta(i, j));
-                const double radsum = wall ? minRadius : 2.0 * minRadius;
-                factor = std::max(factor, wetgran::contactDistanceFactorFor(sCrit, radsum));
-                if (walls.primitive[j])
-                    wetgran::checkPrimitiveWallRange(neighbor, error, kStyle, "rupture distance", sCrit, j);
-            }
-        neighbor->register_contact_dist_factor(factor);
     }
 
     double **vb_;

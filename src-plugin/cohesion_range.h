@@ -14,6 +14,7 @@
 #include "neighbor.h"
 #include "error.h"
 #include <cstdio>
+#include <algorithm>
 #include <cstring>
 #include <vector>
 
@@ -75,6 +76,28 @@ inline void checkPrimitiveWallRange(LAMMPS_NS::Neighbor *neighbor, LAMMPS_NS::Er
 inline double contactDistanceFactorFor(double range, double radsum)
 {
     return 1.0 + kRangeReserve * range / radsum;
+}
+
+// Registers the contact distance factor that the bonds of a style need, and refuses primitive
+// walls that could not follow them. rangeAt(i, j, atWall) is the bond range of type pair (i, j)
+// between grains of the smallest radius, or against a wall (atWall); <= 0 means no bond.
+template <typename RangeAt>
+void registerBondRange(LAMMPS_NS::Modify *modify, LAMMPS_NS::Neighbor *neighbor,
+                       LAMMPS_NS::Error *error, const char *style, const char *rangeName,
+                       int maxType, double minRadius, RangeAt rangeAt)
+{
+    const WallTypes walls = wallTypes(modify, maxType);
+    double factor = 1.0;
+    for (int i = 1; i <= maxType; ++i)
+        for (int j = 1; j <= maxType; ++j) {
+            if (walls.any[i] && walls.any[j]) continue;
+            const bool atWall = walls.any[i] || walls.any[j];
+            const double range = rangeAt(i, j, atWall);
+            if (range <= 0.0) continue;
+            factor = std::max(factor, contactDistanceFactorFor(range, atWall ? minRadius : 2.0 * minRadius));
+            if (walls.primitive[j]) checkPrimitiveWallRange(neighbor, error, style, rangeName, range, j);
+        }
+    neighbor->register_contact_dist_factor(factor);
 }
 
 // Stops the run when a new bond of range `range` cannot be followed by LIGGGHTS' neighbour

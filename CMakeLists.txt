@@ -38,6 +38,11 @@ target_include_directories(wetgran_laws INTERFACE "${CMAKE_SOURCE_DIR}/src-plugi
 add_executable(liggghts
     src-plugin/main.cpp
     src-plugin/register_models.cpp
+    src-plugin/sector/comm_sector.cpp
+    src-plugin/sector/domain_sector.cpp
+    src-plugin/sector/fix_periodic_sector.cpp
+    src-plugin/sector/install_sector.cpp
+    src-plugin/sector/wall_history_names.cpp
     ${WETGRAN_VARIANT_SOURCES})
 target_include_directories(liggghts PRIVATE
     "${WETGRAN_GENERATED_DIR}" "${CMAKE_SOURCE_DIR}/src-plugin")

@@ -28,10 +28,10 @@ static const double kRangeReserve = 1.1;
 // primitive fix wall/gran. Index 0 unused; all false when there is no wall.
 struct WallTypes {
     std::vector<bool> any;        // mesh or primitive
-    std::vector<bool> primitive;  // primitive walls only
+    std::vector<bool> primitive;  // primitive walls whose contact model has cohesion `style`
 };
 
-inline WallTypes wallTypes(LAMMPS_NS::Modify *modify, int maxType)
+inline WallTypes wallTypes(LAMMPS_NS::Modify *modify, int maxType, const char *style)
 {
     WallTypes walls;
     walls.any.assign(maxType + 1, false);
@@ -44,8 +44,10 @@ inline WallTypes wallTypes(LAMMPS_NS::Modify *modify, int maxType)
             type = static_cast<LAMMPS_NS::FixMeshSurface *>(fix)->atomTypeWall();
         } else if (std::strncmp(fix->style, "wall/gran", 9) == 0 &&
                    !static_cast<LAMMPS_NS::FixWallGran *>(fix)->is_mesh_wall()) {
-            type = static_cast<LAMMPS_NS::FixWallGran *>(fix)->atom_type_wall();
-            primitive = true;
+            LAMMPS_NS::FixWallGran *wall = static_cast<LAMMPS_NS::FixWallGran *>(fix);
+            type = wall->atom_type_wall();
+            // A dry primitive wall next to a cohesive pair style forms no bonds to check.
+            primitive = wall->contact_match("cohesion", style);
         }
         if (type < 1 || type > maxType) continue;
         walls.any[type] = true;
@@ -86,7 +88,7 @@ void registerBondRange(LAMMPS_NS::Modify *modify, LAMMPS_NS::Neighbor *neighbor,
                        LAMMPS_NS::Error *error, const char *style, const char *rangeName,
                        int maxType, double minRadius, RangeAt rangeAt)
 {
-    const WallTypes walls = wallTypes(modify, maxType);
+    const WallTypes walls = wallTypes(modify, maxType, style);
     double factor = 1.0;
     for (int i = 1; i <= maxType; ++i)
         for (int j = 1; j <= maxType; ++j) {

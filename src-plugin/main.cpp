@@ -11,6 +11,7 @@
 #include "lammps.h"
 #include "input.h"
 #include "signal_handling.h"
+#include "sector/install_sector.h"
 
 int main(int argc, char **argv)
 {
@@ -29,6 +30,7 @@ int main(int argc, char **argv)
 
     MPI_Init(&argc, &argv);
     LAMMPS_NS::LAMMPS *lammps = new LAMMPS_NS::LAMMPS(argc, argv, MPI_COMM_WORLD);
+    Wetgran::installSector(lammps);
     lammps->input->file();
     delete lammps;
     MPI_Finalize();

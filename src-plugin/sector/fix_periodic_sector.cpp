@@ -1,0 +1,326 @@
+#include "sector/fix_periodic_sector.h"
+
+#include <mpi.h>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix_contact_history.h"
+#include "fix_property_atom.h"
+#include "fix_wall_gran.h"
+#include "force.h"
+#include "modify.h"
+#include "pair_gran.h"
+#include "sector/comm_sector.h"
+#include "sector/domain_sector.h"
+#include "sector/history_layout.h"
+#include "sector/wall_history_names.h"
+
+using namespace LAMMPS_NS;
+
+namespace {
+
+// FixContactHistory keeps the names of its history values in a protected member; a pointer to
+// it, formed in a derived class, reads them without changing the library.
+struct ContactHistoryNames : FixContactHistory {
+    static char **names(FixContactHistory *fix)
+    {
+        char **FixContactHistory::*member = &ContactHistoryNames::history_id_;
+        return fix->*member;
+    }
+};
+
+const int RESTART_VALUES = 5; // cx, cy, start, angle, inner
+
+} // namespace
+
+FixPeriodicSector::FixPeriodicSector(LAMMPS *lmp, int narg, char **arg)
+    : Fix(lmp, narg, arg), geometry_(0), mapHistory_(true), crossings_(0.0), pairHistory_(0)
+{
+    if (igroup != 0)
+        error->all(FLERR, "fix periodic/sector: the group must be 'all' (the seam applies to every grain)");
+    DomainSector *sectorDomain = dynamic_cast<DomainSector *>(domain);
+    CommSector *sectorComm = dynamic_cast<CommSector *>(comm);
+    if (!sectorDomain || !sectorComm)
+        error->all(FLERR, "fix periodic/sector needs this package's liggghts executable "
+                          "(build/liggghts), and no 'clear' command before it");
+    if (sectorDomain->sector())
+        error->all(FLERR, "fix periodic/sector: only one sector can be defined");
+
+    scalar_flag = 1;
+    global_freq = 1;
+    extscalar = 1;
+    restart_global = 1;
+
+    parse(narg - 3, &arg[3]);
+    sectorDomain->attach(this);
+}
+
+FixPeriodicSector::~FixPeriodicSector()
+{
+    // Only the domain: LIGGGHTS deletes comm before the fixes, the domain after them.
+    DomainSector *sectorDomain = dynamic_cast<DomainSector *>(domain);
+    if (sectorDomain) sectorDomain->detach(this);
+    delete geometry_;
+}
+
+void FixPeriodicSector::parse(int narg, char **arg)
+{
+    double cx = 0.0, cy = 0.0, start = 0.0, angle = 0.0, rInner = 0.0;
+    bool haveCenter = false, haveStart = false, haveAngle = false, haveInner = false;
+    int iarg = 0;
+    while (iarg < narg) {
+        const char *key = arg[iarg];
+        const int remaining = narg - iarg - 1;
+        if (strcmp(key, "axis") == 0 && remaining >= 1) {
+            if (strcmp(arg[iarg + 1], "z") != 0)
+                error->all(FLERR, "fix periodic/sector: axis must be z (the sector turns about an axis parallel to z)");
+            iarg += 2;
+        } else if (strcmp(key, "center") == 0 && remaining >= 2) {
+            cx = force->numeric(FLERR, arg[iarg + 1]);
+            cy = force->numeric(FLERR, arg[iarg + 2]);
+            haveCenter = true;
+            iarg += 3;
+        } else if (strcmp(key, "start") == 0 && remaining >= 1) {
+            start = force->numeric(FLERR, arg[iarg + 1]);
+            haveStart = true;
+            iarg += 2;
+        } else if (strcmp(key, "angle") == 0 && remaining >= 1) {
+            angle = force->numeric(FLERR, arg[iarg + 1]);
+            haveAngle = true;
+            iarg += 2;
+        } else if (strcmp(key, "inner") == 0 && remaining >= 1) {
+            rInner = force->numeric(FLERR, arg[iarg + 1]);
+            haveInner = true;
+            iarg += 2;
+        } else if (strcmp(key, "map_history") == 0 && remaining >= 1) {
+            if (strcmp(arg[iarg + 1], "yes") == 0) mapHistory_ = true;
+            else if (strcmp(arg[iarg + 1], "no") == 0) mapHistory_ = false;
+            else error->all(FLERR, "fix periodic/sector: map_history must be yes or no");
+            iarg += 2;
+        } else {
+            char msg[256];
+            snprintf(msg, sizeof(msg), "fix periodic/sector: unknown keyword or missing value at '%s' "
+                     "(expected axis z, center cx cy, start A, angle B, inner R, map_history yes|no)", key);
+            error->all(FLERR, msg);
+        }
+    }
+    const int given = haveCenter + haveStart + haveAngle + haveInner;
+    if (given == 0) return; // geometry comes from a restart file (restart())
+    if (given < 4) {
+        char msg[256];
+        snprintf(msg, sizeof(msg), "fix periodic/sector: missing %s (center, start, angle and inner are all required)",
+                 !haveCenter ? "center" : !haveStart ? "start" : !haveAngle ? "angle" : "inner");
+        error->all(FLERR, msg);
+    }
+    setGeometry(cx, cy, start, angle, rInner);
+}
+
+void FixPeriodicSector::setGeometry(double cx, double cy, double start, double angle, double rInner)
+{
+    char msg[256];
+    if (!(angle > 0.0 && angle <= 180.0)) {
+        snprintf(msg, sizeof(msg), "fix periodic/sector: angle = %g deg is outside (0, 180]", angle);
+        error->all(FLERR, msg);
+    }
+    if (!(rInner > 0.0) || !std::isfinite(rInner)) {
+        snprintf(msg, sizeof(msg), "fix periodic/sector: inner = %g m must be > 0 (the grains must stay off the axis)", rInner);
+        error->all(FLERR, msg);
+    }
+    if (!std::isfinite(cx) || !std::isfinite(cy) || !std::isfinite(start))
+        error->all(FLERR, "fix periodic/sector: center and start must be finite numbers");
+    delete geometry_;
+    geometry_ = new Wetgran::SectorGeometry(cx, cy, start, angle, rInner);
+}
+
+void FixPeriodicSector::init()
+{
+    checkSetup();
+    collectHistoryLayouts();
+}
+
+void FixPeriodicSector::checkSetup()
+{
+    char msg[256];
+    if (!geometry_)
+        error->all(FLERR, "fix periodic/sector: no sector given (center, start, angle, inner), "
+                          "and none was read from a restart file");
+    if (domain->xperiodic || domain->yperiodic)
+        error->all(FLERR, "fix periodic/sector: x and y must not be periodic (use boundary f f or m m); "
+                          "the sector is the periodicity in the angle");
+    if (domain->triclinic)
+        error->all(FLERR, "fix periodic/sector: triclinic boxes are not supported");
+    if (comm->procgrid[0] != 1 || comm->procgrid[1] != 1) {
+        snprintf(msg, sizeof(msg), "fix periodic/sector: processor grid %d %d %d is not supported: decompose "
+                 "along the axis only ('processors 1 1 *' before the box is created)",
+                 comm->procgrid[0], comm->procgrid[1], comm->procgrid[2]);
+        error->all(FLERR, msg);
+    }
+    if (force->newton_pair)
+        error->all(FLERR, "fix periodic/sector: needs 'newton off' (each seam pair is then computed by both owners)");
+    if (!atom->radius_flag || !atom->omega_flag || !atom->torque_flag || !atom->sphere_flag)
+        error->all(FLERR, "fix periodic/sector: needs spherical grains (atom_style granular or sphere)");
+    if (atom->superquadric_flag || atom->ellipsoid_flag || atom->body_flag || atom->line_flag || atom->tri_flag)
+        error->all(FLERR, "fix periodic/sector: supports spherical grains only (no superquadric, ellipsoid, body, line, tri)");
+    for (int k = 0; k < modify->nfix; ++k) {
+        if (strncmp(modify->fix[k]->style, "multisphere", 11) == 0 || strncmp(modify->fix[k]->style, "rigid", 5) == 0) {
+            snprintf(msg, sizeof(msg), "fix periodic/sector: fix %s (%s) is not supported: spherical grains only",
+                     modify->fix[k]->id, modify->fix[k]->style);
+            error->all(FLERR, msg);
+        }
+    }
+}
+
+void FixPeriodicSector::collectHistoryLayouts()
+{
+    char msg[512];
+    pairHistory_ = 0;
+    pairVectorOffsets_.clear();
+    wallHistories_.clear();
+
+    PairGran *pair = force->pair ? dynamic_cast<PairGran *>(force->pair) : 0;
+    std::vector<std::string> pairNames;
+    if (pair && pair->get_fix_history()) {
+        pairHistory_ = pair->get_fix_history();
+        char **names = ContactHistoryNames::names(pairHistory_);
+        for (int k = 0; k < pairHistory_->get_dnum(); ++k) pairNames.push_back(names[k] ? names[k] : "");
+        pairVectorOffsets_ = Wetgran::vectorOffsets(pairNames);
+    }
+
+    bool meshWallWithHistory = false;
+    for (int k = 0; k < modify->nfix; ++k) {
+        Fix *fix = modify->fix[k];
+        if (strncmp(fix->style, "wall/gran", 9) != 0) continue;
+        FixWallGran *wall = static_cast<FixWallGran *>(fix);
+        if (wall->dnum() == 0) continue;
+        if (wall->is_mesh_wall()) {
+            meshWallWithHistory = true;
+            continue;
+        }
+        const std::vector<std::string> names = Wetgran::wallHistoryNames(lmp, wall);
+        if (static_cast<int>(names.size()) != wall->dnum()) {
+            snprintf(msg, sizeof(msg), "fix periodic/sector: cannot map the contact history of primitive wall %s "
+                     "across the seam: it stores %d values, its contact model names %d (a setting that adds "
+                     "history values, such as an energy tally, is not supported)",
+                     fix->id, wall->dnum(), static_cast<int>(names.size()));
+            error->all(FLERR, msg);
+        }
+        std::string historyId = std::string("history_") + fix->id;
+        const int index = modify->find_fix(historyId.c_str());
+        if (index < 0) {
+            snprintf(msg, sizeof(msg), "fix periodic/sector: history of primitive wall %s not found (%s)", fix->id, historyId.c_str());
+            error->all(FLERR, msg);
+        }
+        WallHistory history;
+        history.values = static_cast<FixPropertyAtom *>(modify->fix[index]);
+        history.vectorOffsets = Wetgran::vectorOffsets(names);
+        wallHistories_.push_back(history);
+    }
+    if (meshWallWithHistory && comm->me == 0)
+        error->warning(FLERR, "fix periodic/sector: contacts with mesh walls keep their history per triangle: "
+                              "it restarts from zero when a grain crosses the seam");
+    if (!mapHistory_ && comm->me == 0)
+        error->warning(FLERR, "fix periodic/sector: map_history no: contact histories are NOT rotated at the seam "
+                              "(a debugging switch; the physics is wrong)");
+}
+
+void FixPeriodicSector::checkGhostCutoff(double cutghost)
+{
+    const double halfWidth = geometry_->halfWidthAt(geometry_->rInner());
+    if (halfWidth >= cutghost) return;
+    const double ratio = cutghost / geometry_->rInner();
+    const double minAngle = ratio < 1.0 ? 2.0 * std::asin(ratio) * 180.0 / M_PI : 180.0;
+    char msg[512];
+    snprintf(msg, sizeof(msg), "fix periodic/sector: sector too narrow for the ghost cutoff: at inner = %g m the "
+             "sector reaches %g m from its bisector to a face, the ghost cutoff is %g m (angle must be >= %g deg, "
+             "or inner >= %g m)", geometry_->rInner(), halfWidth, cutghost, minAngle,
+             cutghost / std::sin(0.5 * geometry_->angleDeg() * M_PI / 180.0));
+    error->all(FLERR, msg);
+}
+
+void FixPeriodicSector::wrapOwnedGrains()
+{
+    double **x = atom->x;
+    const int nlocal = atom->nlocal;
+    const double rInner2 = geometry_->rInner() * geometry_->rInner();
+    for (int i = 0; i < nlocal; ++i) {
+        const int face = geometry_->crossedFace(x[i]);
+        if (face != 0) {
+            rotateGrain(i, -face);
+            crossings_ += 1.0;
+        }
+        if (geometry_->radiusSquared(x[i]) < rInner2) {
+            char msg[256];
+            snprintf(msg, sizeof(msg), "fix periodic/sector: grain %d is at r = %g m, inside inner = %g m "
+                     "(the seam images near the axis would be incomplete)",
+                     atom->tag[i], std::sqrt(geometry_->radiusSquared(x[i])), geometry_->rInner());
+            error->one(FLERR, msg);
+        }
+    }
+}
+
+void FixPeriodicSector::rotateGrain(int i, int sign)
+{
+    const Wetgran::SectorGeometry &g = *geometry_;
+    g.rotatePoint(atom->x[i], sign);
+    g.rotateVector(atom->v[i], sign);
+    g.rotateVector(atom->omega[i], sign);
+    g.rotateVector(atom->f[i], sign);
+    g.rotateVector(atom->torque[i], sign);
+    if (!mapHistory_) return;
+    // Each grain keeps its contact history in its own frame: it turns with the grain. The copies
+    // held by partners that stay put remain right in theirs (they now see this grain's image).
+    if (pairHistory_) {
+        const int partners = pairHistory_->n_partner(i);
+        for (int k = 0; k < partners; ++k) {
+            double *values = pairHistory_->contacthistory(i, k);
+            for (std::size_t v = 0; v < pairVectorOffsets_.size(); ++v) g.rotateVector(values + pairVectorOffsets_[v], sign);
+        }
+    }
+    for (std::size_t w = 0; w < wallHistories_.size(); ++w) {
+        double *values = wallHistories_[w].values->array_atom[i];
+        const std::vector<int> &offsets = wallHistories_[w].vectorOffsets;
+        for (std::size_t v = 0; v < offsets.size(); ++v) g.rotateVector(values + offsets[v], sign);
+    }
+}
+
+double FixPeriodicSector::compute_scalar()
+{
+    double total = 0.0;
+    MPI_Allreduce(&crossings_, &total, 1, MPI_DOUBLE, MPI_SUM, world);
+    return total;
+}
+
+void FixPeriodicSector::write_restart(FILE *fp)
+{
+    if (comm->me != 0) return;
+    double values[RESTART_VALUES] = {geometry_->cx(), geometry_->cy(), geometry_->startDeg(),
+                                     geometry_->angleDeg(), geometry_->rInner()};
+    int size = RESTART_VALUES * sizeof(double);
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(values, sizeof(double), RESTART_VALUES, fp);
+}
+
+void FixPeriodicSector::restart(char *buf)
+{
+    const double *values = reinterpret_cast<const double *>(buf);
+    if (!geometry_) {
+        setGeometry(values[0], values[1], values[2], values[3], values[4]);
+        return;
+    }
+    const double deck[5] = {geometry_->cx(), geometry_->cy(), geometry_->startDeg(), geometry_->angleDeg(), geometry_->rInner()};
+    for (int k = 0; k < 5; ++k) {
+        if (std::fabs(deck[k] - values[k]) > 1e-12 * (1.0 + std::fabs(values[k]))) {
+            char msg[512];
+            snprintf(msg, sizeof(msg), "fix periodic/sector: the sector of the deck (center %g %g start %g angle %g "
+                     "inner %g) differs from the restart file's (center %g %g start %g angle %g inner %g)",
+                     deck[0], deck[1], deck[2], deck[3], deck[4], values[0], values[1], values[2], values[3], values[4]);
+            error->all(FLERR, msg);
+        }
+    }
+}

@@ -53,6 +53,13 @@ def coarse_grain(run_dir, args):
     sector = args.sector or info.get("sector_deg")
     psi_range = None if sector is None or sector[1] - sector[0] >= 360 else np.radians(sector)
     sweep = 2 * np.pi if psi_range is None else psi_range[1] - psi_range[0]
+    periodic = info.get("periodic_sector_deg", 0)
+    if 0 < periodic < 360 and psi_range is None:
+        # A periodic sector run: every grain is in the sector (to within half a skin between
+        # re-neighbourings) and each seam contact is reported once, with its partner's image
+        # beyond the face. Nothing is cut by angle: the fields are axisymmetric, an image has the
+        # radius and height of the grain it stands for, and the volume is the sector's.
+        sweep = np.radians(periodic)
     geometry = info["geometry"]
     g = grid.Grid(geometry["R_i"], geometry["R_o"], 1.5 * geometry["H"], args.dr, args.dz, sweep,
                   args.kernel, args.width)

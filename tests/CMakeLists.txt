@@ -1,4 +1,4 @@
-# C++ unit tests of the force laws (GoogleTest) and the deck tests through build/liggghts
+# C++ unit tests of the force laws and the sector geometry (GoogleTest) and the deck tests through build/liggghts
 # (pytest, run by CTest, one CTest test per file).
 
 find_package(GTest REQUIRED)
@@ -6,6 +6,9 @@ add_executable(test_laws unit/test_laws.cpp)
 target_link_libraries(test_laws PRIVATE wetgran_laws GTest::gtest_main)
 include(GoogleTest)
 gtest_discover_tests(test_laws)
+add_executable(test_sector_geometry unit/test_sector_geometry.cpp)
+target_link_libraries(test_sector_geometry PRIVATE wetgran_laws GTest::gtest_main)
+gtest_discover_tests(test_sector_geometry)
 
 # The interpreter that imports numpy, pandas and pytest: Debian's /usr/bin/python3 first
 # (a pyenv python3 on PATH does not see Debian's python3-* packages).

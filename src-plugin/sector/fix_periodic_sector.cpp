@@ -1,6 +1,7 @@
 #include "sector/fix_periodic_sector.h"
 
 #include <mpi.h>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -11,36 +12,52 @@
 #include "domain.h"
 #include "error.h"
 #include "fix_contact_history.h"
+#include "fix_move.h"
+#include "group.h"
+#include "irregular.h"
 #include "fix_property_atom.h"
 #include "fix_wall_gran.h"
 #include "force.h"
 #include "modify.h"
+#include "neighbor.h"
 #include "pair_gran.h"
 #include "sector/comm_sector.h"
 #include "sector/domain_sector.h"
 #include "sector/history_layout.h"
+#include "sector/library_access.h"
 #include "sector/wall_history_names.h"
 
 using namespace LAMMPS_NS;
 
+// Non-public members read here (sector/library_access.h): the names of the pair history values
+// (to tell vectors from scalars), and fix move's style, axis and reference positions (grains
+// that fix move rotates must keep rotating after they were mapped across the seam).
+namespace Wetgran {
+namespace LibraryAccess {
+typedef double Vector3[3];
+WETGRAN_MEMBER_TAG(ContactHistoryIds, FixContactHistory, char **, history_id_)
+WETGRAN_MEMBER_TAG(MoveStyle, FixMove, int, mstyle)
+WETGRAN_MEMBER_TAG(MovePoint, FixMove, Vector3, point)
+WETGRAN_MEMBER_TAG(MoveAxis, FixMove, Vector3, runit)
+WETGRAN_MEMBER_TAG(MoveVx, FixMove, double, vx)
+WETGRAN_MEMBER_TAG(MoveVy, FixMove, double, vy)
+WETGRAN_MEMBER_TAG(MoveVz, FixMove, double, vz)
+WETGRAN_MEMBER_TAG(MoveOriginal, FixMove, double **, xoriginal)
+} // namespace LibraryAccess
+} // namespace Wetgran
+
 namespace {
 
-// FixContactHistory keeps the names of its history values in a protected member; a pointer to
-// it, formed in a derived class, reads them without changing the library.
-struct ContactHistoryNames : FixContactHistory {
-    static char **names(FixContactHistory *fix)
-    {
-        char **FixContactHistory::*member = &ContactHistoryNames::history_id_;
-        return fix->*member;
-    }
-};
-
-const int RESTART_VALUES = 5; // cx, cy, start, angle, inner
+namespace Access = Wetgran::LibraryAccess;
+const int RESTART_VALUES = 5;      // cx, cy, start, angle, inner
+const int MOVE_LINEAR = 0;         // fix move's styles (enum in fix_move.cpp)
+const int MOVE_ROTATE = 2;
+const int BALANCE_BINS = 4096;     // resolution of the axial grain histogram
 
 } // namespace
 
 FixPeriodicSector::FixPeriodicSector(LAMMPS *lmp, int narg, char **arg)
-    : Fix(lmp, narg, arg), geometry_(0), mapHistory_(true), crossings_(0.0), pairHistory_(0)
+    : Fix(lmp, narg, arg), geometry_(0), mapHistory_(true), zbalance_(true), warned_(false), balanceReported_(false), crossings_(0.0), pairHistory_(0)
 {
     if (igroup != 0)
         error->all(FLERR, "fix periodic/sector: the group must be 'all' (the seam applies to every grain)");
@@ -98,6 +115,11 @@ void FixPeriodicSector::parse(int narg, char **arg)
             rInner = force->numeric(FLERR, arg[iarg + 1]);
             haveInner = true;
             iarg += 2;
+        } else if (strcmp(key, "zbalance") == 0 && remaining >= 1) {
+            if (strcmp(arg[iarg + 1], "yes") == 0) zbalance_ = true;
+            else if (strcmp(arg[iarg + 1], "no") == 0) zbalance_ = false;
+            else error->all(FLERR, "fix periodic/sector: zbalance must be yes or no");
+            iarg += 2;
         } else if (strcmp(key, "map_history") == 0 && remaining >= 1) {
             if (strcmp(arg[iarg + 1], "yes") == 0) mapHistory_ = true;
             else if (strcmp(arg[iarg + 1], "no") == 0) mapHistory_ = false;
@@ -106,7 +128,7 @@ void FixPeriodicSector::parse(int narg, char **arg)
         } else {
             char msg[256];
             snprintf(msg, sizeof(msg), "fix periodic/sector: unknown keyword or missing value at '%s' "
-                     "(expected axis z, center cx cy, start A, angle B, inner R, map_history yes|no)", key);
+                     "(expected axis z, center cx cy, start A, angle B, inner R, zbalance yes|no, map_history yes|no)", key);
             error->all(FLERR, msg);
         }
     }
@@ -138,10 +160,96 @@ void FixPeriodicSector::setGeometry(double cx, double cy, double start, double a
     geometry_ = new Wetgran::SectorGeometry(cx, cy, start, angle, rInner);
 }
 
+int FixPeriodicSector::setmask()
+{
+    return FixConst::PRE_EXCHANGE;
+}
+
 void FixPeriodicSector::init()
 {
     checkSetup();
     collectHistoryLayouts();
+    collectPrescribedMotions();
+}
+
+void FixPeriodicSector::setup_pre_exchange()
+{
+    if (zbalance_ && comm->procgrid[2] > 1) balanceAlongAxis();
+}
+
+// With decomposition along the axis only, equal slabs of a tall box leave ranks empty (a settled
+// bed fills its lower part): at the start of every run the slabs are cut at equal grain counts.
+void FixPeriodicSector::balanceAlongAxis()
+{
+    const int ranks = comm->procgrid[2];
+    const double lo = domain->boxlo[2], height = domain->prd[2];
+    std::vector<double> counts(BALANCE_BINS, 0.0), total(BALANCE_BINS, 0.0);
+    double **x = atom->x;
+    for (int i = 0; i < atom->nlocal; ++i) {
+        int bin = static_cast<int>((x[i][2] - lo) / height * BALANCE_BINS);
+        counts[std::max(0, std::min(BALANCE_BINS - 1, bin))] += 1.0;
+    }
+    MPI_Allreduce(&counts[0], &total[0], BALANCE_BINS, MPI_DOUBLE, MPI_SUM, world);
+    double grains = 0.0;
+    for (int b = 0; b < BALANCE_BINS; ++b) grains += total[b];
+    if (grains < ranks) return;
+
+    // Ideal cuts at equal counts, then no slab thinner than the neighbour skin: LIGGGHTS moves a
+    // grain by one rank per re-neighbouring, and a grain moves at most half the skin in between.
+    std::vector<double> cut(ranks + 1, 0.0);
+    cut[ranks] = 1.0;
+    double cumulative = 0.0;
+    int next = 1;
+    for (int b = 0; b < BALANCE_BINS && next < ranks; ++b) {
+        cumulative += total[b];
+        while (next < ranks && cumulative >= grains * next / ranks) cut[next++] = static_cast<double>(b + 1) / BALANCE_BINS;
+    }
+    for (; next < ranks; ++next) cut[next] = 1.0;
+    const double thinnest = neighbor->skin / height;
+    if (ranks * thinnest >= 1.0) return;
+    for (int k = 1; k < ranks; ++k) cut[k] = std::max(cut[k], cut[k - 1] + thinnest);
+    for (int k = ranks - 1; k >= 1; --k) cut[k] = std::min(cut[k], cut[k + 1] - thinnest);
+    double *split = comm->zsplit;
+    for (int k = 0; k <= ranks; ++k) split[k] = cut[k];
+    comm->uniform = 0;
+    domain->set_local_box();
+    Irregular *irregular = new Irregular(lmp);
+    irregular->migrate_atoms();
+    delete irregular;
+    if (comm->me == 0 && screen && !balanceReported_) {
+        balanceReported_ = true;
+        fprintf(screen, "fix periodic/sector: slabs along z cut at equal grain counts (at every run start), first:");
+        for (int k = 1; k < ranks; ++k) fprintf(screen, " %g", lo + split[k] * height);
+        fprintf(screen, " m\n");
+    }
+}
+
+void FixPeriodicSector::collectPrescribedMotions()
+{
+    char msg[512];
+    rotatingGroups_.clear();
+    for (int k = 0; k < modify->nfix; ++k) {
+        if (strcmp(modify->fix[k]->style, "move") != 0) continue;
+        FixMove *move = static_cast<FixMove *>(modify->fix[k]);
+        const int style = move->*member(Access::MoveStyle());
+        if (style == MOVE_LINEAR && move->*member(Access::MoveVx()) == 0.0 &&
+            move->*member(Access::MoveVy()) == 0.0 && move->*member(Access::MoveVz()) == 0.0)
+            continue; // held in place: never crosses the seam
+        const double *point = move->*member(Access::MovePoint());
+        const double *axis = move->*member(Access::MoveAxis());
+        const bool aboutTheAxis = style == MOVE_ROTATE && std::fabs(axis[0]) < 1e-12 && std::fabs(axis[1]) < 1e-12 &&
+                                  std::fabs(point[0] - geometry_->cx()) < 1e-12 * (1.0 + std::fabs(geometry_->cx())) &&
+                                  std::fabs(point[1] - geometry_->cy()) < 1e-12 * (1.0 + std::fabs(geometry_->cy()));
+        if (!aboutTheAxis) {
+            snprintf(msg, sizeof(msg), "fix periodic/sector: fix move %s is not supported: only 'rotate' about the "
+                     "sector's axis and 'linear 0 0 0' keep their grains consistent across the seam", move->id);
+            error->all(FLERR, msg);
+        }
+        RotatingGroup rotating;
+        rotating.fix = move;
+        rotating.groupbit = group->bitmask[move->igroup];
+        rotatingGroups_.push_back(rotating);
+    }
 }
 
 void FixPeriodicSector::checkSetup()
@@ -187,7 +295,7 @@ void FixPeriodicSector::collectHistoryLayouts()
     std::vector<std::string> pairNames;
     if (pair && pair->get_fix_history()) {
         pairHistory_ = pair->get_fix_history();
-        char **names = ContactHistoryNames::names(pairHistory_);
+        char **names = pairHistory_->*member(Access::ContactHistoryIds());
         for (int k = 0; k < pairHistory_->get_dnum(); ++k) pairNames.push_back(names[k] ? names[k] : "");
         pairVectorOffsets_ = Wetgran::vectorOffsets(pairNames);
     }
@@ -221,6 +329,8 @@ void FixPeriodicSector::collectHistoryLayouts()
         history.vectorOffsets = Wetgran::vectorOffsets(names);
         wallHistories_.push_back(history);
     }
+    if (warned_) return;
+    warned_ = true;
     if (meshWallWithHistory && comm->me == 0)
         error->warning(FLERR, "fix periodic/sector: contacts with mesh walls keep their history per triangle: "
                               "it restarts from zero when a grain crosses the seam");
@@ -272,6 +382,11 @@ void FixPeriodicSector::rotateGrain(int i, int sign)
     g.rotateVector(atom->omega[i], sign);
     g.rotateVector(atom->f[i], sign);
     g.rotateVector(atom->torque[i], sign);
+    for (std::size_t k = 0; k < rotatingGroups_.size(); ++k) {
+        if (!(atom->mask[i] & rotatingGroups_[k].groupbit)) continue;
+        double **original = rotatingGroups_[k].fix->*member(Access::MoveOriginal());
+        g.rotatePoint(original[i], sign);
+    }
     if (!mapHistory_) return;
     // Each grain keeps its contact history in its own frame: it turns with the grain. The copies
     // held by partners that stay put remain right in theirs (they now see this grain's image).

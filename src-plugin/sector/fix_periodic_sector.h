@@ -1,6 +1,7 @@
 // fix periodic/sector: an angular periodic boundary about an axis parallel to z.
 //
-//   fix ID all periodic/sector axis z center cx cy start A angle B inner R [map_history yes|no]
+//   fix ID all periodic/sector axis z center cx cy start A angle B inner R
+//       [zbalance yes|no] [map_history yes|no]
 //
 // Grains leaving through one face re-enter through the other with position, velocity, angular
 // velocity and the vector parts of their contact history (pair and primitive-wall tangential
@@ -25,8 +26,10 @@ public:
     FixPeriodicSector(class LAMMPS *lmp, int narg, char **arg);
     virtual ~FixPeriodicSector();
 
-    virtual int setmask() { return 0; }
+    virtual int setmask();
     virtual void init();
+    virtual void setup_pre_exchange();
+    virtual void pre_exchange() {}
     virtual double compute_scalar();
     virtual void write_restart(FILE *fp);
     virtual void restart(char *buf);
@@ -43,20 +46,30 @@ private:
         class FixPropertyAtom *values;
         std::vector<int> vectorOffsets;
     };
+    // fix move rotate about the sector's axis: its reference positions turn with the grains.
+    struct RotatingGroup {
+        class FixMove *fix;
+        int groupbit;
+    };
 
     void parse(int narg, char **arg);
     void setGeometry(double cx, double cy, double start, double angle, double rInner);
     void checkSetup();
     void collectHistoryLayouts();
+    void collectPrescribedMotions();
+    void balanceAlongAxis();
     void rotateGrain(int i, int sign);
 
     Wetgran::SectorGeometry *geometry_;
     bool mapHistory_;
+    bool zbalance_;
+    bool warned_, balanceReported_;   // each note once per fix, not at every run
     double crossings_;   // seam crossings of grains owned here, since the fix was defined
 
     class FixContactHistory *pairHistory_;
     std::vector<int> pairVectorOffsets_;
     std::vector<WallHistory> wallHistories_;
+    std::vector<RotatingGroup> rotatingGroups_;
 };
 
 } // namespace LAMMPS_NS

@@ -8,23 +8,22 @@
 #include "sector/comm_sector.h"
 #include "sector/domain_sector.h"
 #include "sector/fix_periodic_sector.h"
+#include "sector/library_access.h"
 
 namespace {
-
-// Modify keeps its fix styles in a private map filled from the compiled-in style_fix.h. Naming a
-// private member is allowed in an explicit template instantiation; the friend function below
-// hands the member pointer out, so one style can be added without patching the library.
 typedef LAMMPS_NS::Fix *(*FixCreator)(LAMMPS_NS::LAMMPS *, int, char **);
-typedef std::map<std::string, FixCreator> *LAMMPS_NS::Modify::*FixMapMember;
+typedef std::map<std::string, FixCreator> FixMap;
+} // namespace
 
-struct FixMapTag {
-    friend FixMapMember fixMapMember(FixMapTag);
-};
+// Modify keeps its fix styles in a private map filled from the compiled-in style_fix.h: the one
+// way to add a style without rebuilding the library.
+namespace Wetgran {
+namespace LibraryAccess {
+WETGRAN_MEMBER_TAG(ModifyFixMap, LAMMPS_NS::Modify, FixMap *, fix_map)
+}
+} // namespace Wetgran
 
-template <FixMapMember Member> struct ExposeFixMap {
-    friend FixMapMember fixMapMember(FixMapTag) { return Member; }
-};
-template struct ExposeFixMap<&LAMMPS_NS::Modify::fix_map>;
+namespace {
 
 LAMMPS_NS::Fix *createFixPeriodicSector(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg)
 {
@@ -40,6 +39,6 @@ void Wetgran::installSector(LAMMPS_NS::LAMMPS *lmp)
     lmp->domain = domain;
     delete lmp->comm;
     lmp->comm = new LAMMPS_NS::CommSector(lmp, domain);
-    std::map<std::string, FixCreator> *fixMap = lmp->modify->*fixMapMember(FixMapTag());
+    FixMap *fixMap = lmp->modify->*member(LibraryAccess::ModifyFixMap());
     (*fixMap)["periodic/sector"] = &createFixPeriodicSector;
 }

@@ -1,5 +1,6 @@
 """The split-bottom deck (inputs/in.splitbottom) on the `tiny` scene: a packing filled once,
-then every model sheared from it; the same under mpirun -np 2; bad -var values."""
+then every model sheared from it; the same under mpirun -np 2; a 90 degree periodic sector;
+bad -var values."""
 import json
 import os
 import re
@@ -48,11 +49,11 @@ def packing(liggghts, tmp_path_factory):
     output = run_splitbottom(liggghts, work, scene="tiny", model="dry", out=work / "fill_run",
                              packing_dir=work / "packings")
     assert "packing written to" in output
-    n_grains = int(re.search(r"(\d+) atoms\n", open(work / "packings" / "tiny.data").read()).group(1))
+    n_grains = int(re.search(r"(\d+) atoms\n", open(work / "packings" / "tiny_sector0.data").read()).group(1))
     return work, n_grains
 
 
-def check_run(out, n_grains):
+def check_run(out, n_grains, min_ring=50):
     info = json.load(open(os.path.join(out, "run_info.json")))
     for key in ("scene", "model", "geometry", "f_rot", "density", "mean_radius", "dt", "window"):
         assert key in info
@@ -72,7 +73,7 @@ def check_run(out, n_grains):
         # Glued grains outside R_s turn rigidly with the ring: v = omega z x r.
         r = np.hypot(p["x"], p["y"])
         ring = (p["type"] == 2) & (r > R_s)
-        assert ring.sum() > 50
+        assert ring.sum() > min_ring
         # (dumps print 6 significant digits)
         np.testing.assert_allclose(p["vx"][ring], -omega * p["y"][ring], rtol=2e-5, atol=1e-9)
         np.testing.assert_allclose(p["vy"][ring], omega * p["x"][ring], rtol=2e-5, atol=1e-9)
@@ -149,7 +150,52 @@ def test_two_ranks(liggghts, packing, model):
     assert probe_ratio(output) > 0.7
 
 
+@pytest.fixture(scope="module")
+def sector_packing(liggghts, tmp_path_factory):
+    """The tiny scene as a 90 degree periodic sector, filled once (dry, 2 ranks)."""
+    work = tmp_path_factory.mktemp("splitbottom_sector")
+    output = run_splitbottom(liggghts, work, nprocs=2, scene="tiny", model="dry", sector=90,
+                             out=work / "fill_run", packing_dir=work / "packings")
+    assert "slabs along z cut at equal grain counts" in output
+    data = open(work / "packings" / "tiny_sector90.data").read()
+    return work, int(re.search(r"(\d+) atoms\n", data).group(1))
+
+
+@pytest.mark.parametrize("model,nprocs", [("dry", 1), ("dry", 2), ("willett", 2)])
+def test_sector_scene(liggghts, packing, sector_packing, model, nprocs):
+    """A quarter of the tiny cell: a quarter of its grains, none lost, every grain (glued ones
+    too, which fix move turns across the seam) in the sector, the drive works, postproc reads
+    the sector from run_info.json."""
+    work, n_grains = sector_packing
+    assert abs(n_grains - packing[1] / 4) < 0.1 * n_grains
+    out = work / "{}_np{}".format(model, nprocs)
+    output = run_splitbottom(liggghts, work, nprocs=nprocs, scene="tiny", model=model, sector=90, fill=0,
+                             out=out, packing_dir=work / "packings")
+    info = check_run(str(out), n_grains, min_ring=10)
+    assert info["periodic_sector_deg"] == 90
+    assert probe_ratio(output) > 0.7
+    slack = np.degrees(0.5 * 0.5 * info["r_max"] / info["geometry"]["R_i"])  # half the skin
+    for path in snapshots(str(out), "particles"):
+        p = read_dump(path)
+        phi = np.degrees(np.arctan2(p["y"], p["x"]))
+        assert phi.min() > -slack and phi.max() < 90 + slack
+    if model == "dry" and nprocs == 1:
+        post = work / "post"
+        cli.main([str(out), "--out", str(post)])
+        summary = json.load(open(post / out.name / "summary.json"))
+        mass = summary["inputs"]["mass_check"]
+        assert mass["field_integral"] == pytest.approx(mass["grains_on_grid"], rel=1e-9)
+        table = pd.read_csv(post / out.name / "fields.csv")
+        low = table[(table["z"] < 5e-3) & (table["n_samples"] > 5)]
+        omega = low["omega"] / (2 * np.pi * info["f_rot"])
+        assert omega[low["r"] > info["geometry"]["R_s"] + 3e-3].mean() > 0.7
+        # The solid fraction is the sector's: grains / sector volume, as in the full ring.
+        dense = table[(table["z"] > 2e-3) & (table["z"] < 5e-3) & (table["n_samples"] > 5)]
+        assert 0.45 < dense["solid_fraction"].median() < 0.7
+
+
 BAD = [
+    ({"sector": 200}, "sector must be 0 or 360 (the full ring) or in (0, 180] degrees"),
     ({"r_min": -1e-3}, "need 0 < r_min <= r_max"),
     ({"R_s": 0.01}, "need 0 < R_i < R_s < R_o"),
     ({"R_s": 0.2}, "need 0 < R_i < R_s < R_o"),

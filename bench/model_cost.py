@@ -13,10 +13,13 @@ import os
 import re
 import subprocess
 import sys
+import time
 
 import pandas as pd
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "bench"))
+import benchmeta  # noqa: E402
 sys.path.insert(0, os.path.join(ROOT, "inputs", "verify"))
 import run_cases  # noqa: E402
 
@@ -56,6 +59,7 @@ def main(argv=None):
     p.add_argument("--t-shear", type=float, default=0.02)
     p.add_argument("--out", default=os.path.join(ROOT, "bench", "results"))
     args = p.parse_args(argv)
+    started = time.time()
     os.makedirs(args.out, exist_ok=True)
     work = os.path.join(ROOT, "runs", "bench_model_cost")  # dumps and meshes: not kept in git
     os.makedirs(work, exist_ok=True)
@@ -92,6 +96,7 @@ def main(argv=None):
     plt.setp(ax.get_xticklabels(), rotation=30, ha="right", fontsize=8)
     fig.tight_layout()
     fig.savefig(os.path.join(args.out, "model_cost.png"), dpi=110)
+    benchmeta.write_meta(args.out, "model_cost", started)
     print("wrote", args.out)
 
 

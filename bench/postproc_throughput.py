@@ -19,6 +19,9 @@ import pandas as pd
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 from postproc import fields, grid  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import benchmeta  # noqa: E402
+
 GEOMETRY = {"R_i": 0.0147, "R_s": 0.085, "R_o": 0.110, "H": 0.040}
 
 
@@ -53,6 +56,7 @@ def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--out", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "results"))
     args = parser.parse_args(argv)
+    started = time.time()
     os.makedirs(args.out, exist_ok=True)
     rows = []
     for kernel in ("bins", "gauss"):
@@ -90,6 +94,7 @@ def main(argv=None):
     ax.grid(True, which="both", alpha=0.3)
     fig.tight_layout()
     fig.savefig(os.path.join(args.out, "postproc_throughput.png"), dpi=110)
+    benchmeta.write_meta(args.out, "postproc_throughput", started)
     print("wrote", args.out)
 
 

@@ -1,0 +1,35 @@
+"""Records how a benchmark's results were obtained (date, command, machine), next to them:
+bench/results/<name>.meta.json, read by make_performance_doc.py."""
+import json
+import os
+import platform
+import subprocess
+import sys
+import time
+
+
+def machine():
+    cpu = "unknown"
+    try:
+        for line in open("/proc/cpuinfo"):
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    try:
+        liggghts = subprocess.run(["dpkg-query", "-W", "-f", "${Version}", "libliggghts3"], stdout=subprocess.PIPE,
+                                  stderr=subprocess.DEVNULL, text=True).stdout.strip()
+    except OSError:
+        liggghts = "unknown"
+    return {"cpu": cpu, "cores": os.cpu_count(), "os": platform.platform(), "python": platform.python_version(),
+            "libliggghts3": liggghts}
+
+
+def write_meta(out_dir, name, started):
+    meta = {"name": name, "date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
+            "command": "/usr/bin/python3 " + " ".join([os.path.relpath(sys.argv[0])] + sys.argv[1:]),
+            "wall_s": round(time.time() - started, 1), "machine": machine()}
+    with open(os.path.join(out_dir, name + ".meta.json"), "w") as f:
+        json.dump(meta, f, indent=1)
+    return meta

@@ -23,7 +23,8 @@ STUDIES = [
     ("sector_cost", "3a. Periodic sectors against the full ring (cost and observables)", "sector_cost.csv",
      ["sector_deg", "nprocs", "grains", "shear_steps", "shear_s", "cost_vs_full", "us_per_grain_step",
       "grain_step_cost_vs_full", "mu_m_origin", "mu_m_origin_err"], "sector_cost.png"),
-    ("scene_fidelity", "3b. Scene size against fidelity", "scene_fidelity.csv", None, "scene_fidelity.png"),
+    ("sector_cost_short", "3b. Seam overhead: short shear runs on 1 and 2 ranks", "sector_cost_short.csv", None, None),
+    ("scene_fidelity", "3c. Scene size against fidelity", "scene_fidelity.csv", None, "scene_fidelity.png"),
     ("postproc_throughput", "4. Post-processing throughput", "postproc_throughput.csv", None,
      "postproc_throughput.png"),
 ]
@@ -70,7 +71,7 @@ def main():
         note = os.path.join(NOTES, study + ".md")
         if os.path.exists(note):
             out += [open(note).read().strip(), ""]
-        if os.path.exists(os.path.join(RESULTS, figure)):
+        if figure and os.path.exists(os.path.join(RESULTS, figure)):
             out += ["![{}](../bench/results/{})".format(title, figure), ""]
         frame = pd.read_csv(csv_path)
         if len(frame) > 40:

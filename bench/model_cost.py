@@ -1,12 +1,14 @@
 #!/usr/bin/env python3
 """Cost of each contact model in the same settled split-bottom packing, measured as ratios in
 one run: interleaved rounds of short shear runs (default 0.02 s of the demo scene, about 2,500
-steps) for every model on one core, the best loop time of each; and 1 against 2 MPI ranks.
+steps) for every model on one core, the best loop time of each (and the spread between rounds);
+the time per pair; and 1 against 2 MPI ranks (with the contacts and drag at the end of the
+first stage, which must agree to within the divergence of round-off).
 
-    /usr/bin/python3 bench/model_cost.py --packing runs/packings/demo.data [--rounds 2]
+    /usr/bin/python3 bench/model_cost.py --packing runs/packings/demo_sector360.data [--sector 360] [--rounds 3]
 
-The packing must belong to the scene (written by `in.splitbottom -var scene demo`). Writes
-bench/results/model_cost.csv and .png.
+The packing must belong to the scene and sector (written by `in.splitbottom -var scene demo
+-var sector S`). Writes bench/results/model_cost.csv (best), model_cost_all.csv and .png.
 """
 import argparse
 import os
@@ -28,13 +30,17 @@ CONFIGS = [("dry", {}), ("linear_irreversible", {}), ("willett", {"Vb": 4.2e-12}
            ("luding", {})]
 
 
-def run(liggghts, packing, work, model, extra, nprocs, t_shear):
+THERMO = re.compile(r"^\s+(\d+)\s+([-\d.e+]+)\s+([-\d.e+]+)\s+(\d+)\s+(\d+)\s+([-\d.e+]+)\s*$", re.M)
+
+
+def run(liggghts, packing, work, model, extra, nprocs, t_shear, sector):
     name = model + "".join("_{}{:g}".format(k, v * 1e12) for k, v in extra.items())
     out = os.path.join(work, "{}_np{}".format(name, nprocs))
     cmd = [liggghts, "-in", os.path.join(ROOT, "inputs", "in.splitbottom"), "-log", "none",
            "-var", "here", os.path.join(ROOT, "inputs"), "-var", "model", model, "-var", "fill", "0",
            "-var", "packing", os.path.abspath(packing), "-var", "out", out,
-           "-var", "t_shear", str(t_shear), "-var", "t_avg", str(t_shear / 2), "-var", "dt_out", str(t_shear / 2)]
+           "-var", "t_shear", str(t_shear), "-var", "t_avg", str(t_shear / 2), "-var", "dt_out", str(t_shear / 2),
+           "-var", "sector", str(sector)]
     for k, v in extra.items():
         cmd += ["-var", k, str(v)]
     if nprocs > 1:
@@ -46,7 +52,12 @@ def run(liggghts, packing, work, model, extra, nprocs, t_shear):
     if not loops:
         raise RuntimeError("{} failed:\n{}".format(" ".join(cmd), text[-2000:]))
     seconds, steps, atoms = float(loops[0][0]), int(loops[0][1]), int(loops[0][2])  # before the dumps
+    # The physics at the end of the first stage (contacts of free grains, drag of the ring): the
+    # same on 1 and 2 ranks to within the divergence of round-off.
+    thermo = [m for m in THERMO.findall(text) if int(m[0]) == steps]
+    contacts, drag = (int(thermo[0][4]), float(thermo[0][5])) if thermo else (None, None)
     return {"config": name, "model": model, "nprocs": nprocs, "seconds": seconds, "steps": steps,
+            "contacts_at_end": contacts, "drag_at_end": drag,
             "grains": atoms, "neighbours_per_grain": float(neighs[0]) if neighs else None,
             "us_per_grain_step": 1e6 * seconds * nprocs / (steps * atoms)}
 
@@ -54,6 +65,7 @@ def run(liggghts, packing, work, model, extra, nprocs, t_shear):
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--packing", required=True)
+    p.add_argument("--sector", type=float, default=360, help="the packing's sector (360: full ring)")
     p.add_argument("--liggghts", default=os.path.join(ROOT, "build", "liggghts"))
     p.add_argument("--rounds", type=int, default=2)
     p.add_argument("--t-shear", type=float, default=0.02)
@@ -66,17 +78,23 @@ def main(argv=None):
     rows = []
     for k in range(args.rounds):  # interleaved: every model once per round
         for model, extra in CONFIGS:
-            rows.append(dict(run(args.liggghts, args.packing, work, model, extra, 1, args.t_shear), round=k))
+            rows.append(dict(run(args.liggghts, args.packing, work, model, extra, 1, args.t_shear, args.sector), round=k))
             print("round {} {:24s} {:.2f} s".format(k, rows[-1]["config"], rows[-1]["seconds"]), flush=True)
         for model, extra in (("dry", {}), ("willett", {"Vb": 42e-12})):
-            rows.append(dict(run(args.liggghts, args.packing, work, model, extra, 2, args.t_shear), round=k))
+            rows.append(dict(run(args.liggghts, args.packing, work, model, extra, 2, args.t_shear, args.sector), round=k))
             print("round {} {:24s} {:.2f} s on 2 ranks".format(k, rows[-1]["config"], rows[-1]["seconds"]), flush=True)
     table = pd.DataFrame(rows)
     best = table.groupby(["config", "nprocs"], sort=False).agg(
         seconds=("seconds", "min"), neighbours_per_grain=("neighbours_per_grain", "first"),
-        us_per_grain_step=("us_per_grain_step", "min"), steps=("steps", "first"), grains=("grains", "first")).reset_index()
+        us_per_grain_step=("us_per_grain_step", "min"), steps=("steps", "first"), grains=("grains", "first"),
+        spread=("seconds", lambda x: x.max() / x.min() - 1.0), contacts_at_end=("contacts_at_end", "first"),
+        drag_at_end=("drag_at_end", "first")).reset_index()
     dry1 = best[(best["config"] == "dry") & (best["nprocs"] == 1)]["seconds"].iloc[0]
     best["ratio_to_dry_1rank"] = best["seconds"] / dry1
+    # Per pair: time per step per neighbour-list pair (LIGGGHTS' half list: neighbours per grain
+    # counts each pair once).
+    best["ns_per_pair_step"] = 1e9 * best["seconds"] * best["nprocs"] / (
+        best["steps"] * best["grains"] * best["neighbours_per_grain"])
     table.to_csv(os.path.join(args.out, "model_cost_all.csv"), index=False)
     best.to_csv(os.path.join(args.out, "model_cost.csv"), index=False)
     print(best.to_string(index=False))

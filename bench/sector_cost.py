@@ -62,6 +62,40 @@ def run_scene(liggghts, scene, sector, nprocs, work, extra, seed):
         "fill_s": sum(t for t, _, _ in loops[:-2]), "wall_s": wall, "t_shear": info["t_shear"]}
 
 
+def short_cost(liggghts, scene, sectors, seed, work, t_shear, rounds):
+    """Shear-only cost on the packings of the main runs, on 1 and 2 ranks, interleaved, best of
+    `rounds`: separates the seam's own overhead (1 rank) from that of decomposing along z."""
+    rows = []
+    for k in range(rounds):
+        for nprocs in (1, 2):
+            for sector in sectors:
+                packing = os.path.join(work, "packings_seed{}".format(seed), "{}_sector{:g}.data".format(scene, sector))
+                out = os.path.join(work, "short_{:g}_np{}".format(sector, nprocs))
+                cmd = [liggghts, "-in", os.path.join(ROOT, "inputs", "in.splitbottom"), "-log", "none",
+                       "-var", "here", os.path.join(ROOT, "inputs"), "-var", "scene", scene, "-var", "sector", str(sector),
+                       "-var", "fill", "0", "-var", "packing", packing, "-var", "out", out,
+                       "-var", "t_shear", str(t_shear), "-var", "t_avg", str(t_shear / 2), "-var", "dt_out", str(t_shear / 2)]
+                if nprocs > 1:
+                    cmd = run_cases.mpi_command(nprocs) + cmd
+                text = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, errors="replace",
+                                      env=run_cases.mpi_env(), cwd=work).stdout
+                loops = LOOP.findall(text)
+                seconds, steps, grains = float(loops[0][0]), int(loops[0][2]), int(loops[0][3])
+                rows.append({"sector_deg": sector, "nprocs": nprocs, "round": k, "seconds": seconds, "steps": steps,
+                             "grains": grains, "us_per_grain_step": 1e6 * seconds * nprocs / (steps * grains)})
+                print(json.dumps(rows[-1]), flush=True)
+    table = pd.DataFrame(rows).groupby(["sector_deg", "nprocs"]).agg(
+        seconds=("seconds", "min"), spread=("seconds", lambda x: x.max() / x.min() - 1.0), steps=("steps", "first"),
+        grains=("grains", "first"), us_per_grain_step=("us_per_grain_step", "min")).reset_index()
+    for nprocs in (1, 2):
+        mine = table["nprocs"] == nprocs
+        full = table[mine & (table["sector_deg"] >= 360)]["seconds"].iloc[0]
+        full_gs = table[mine & (table["sector_deg"] >= 360)]["us_per_grain_step"].iloc[0]
+        table.loc[mine, "cost_vs_full"] = table.loc[mine, "seconds"] / full
+        table.loc[mine, "grain_step_cost_vs_full"] = table.loc[mine, "us_per_grain_step"] / full_gs
+    return table
+
+
 def observables(out, post):
     cli.main([out, "--out", post])
     name = os.path.basename(out)
@@ -83,12 +117,21 @@ def main(argv=None):
                    help="sectors also run with the other seeds: their spread is the run-to-run scatter")
     p.add_argument("--var", nargs=2, action="append", default=[], metavar=("NAME", "VALUE"),
                    help="extra -var for in.splitbottom (e.g. t_shear 0.6)")
+    p.add_argument("--short-cost", type=float, metavar="T_SHEAR",
+                   help="only time T_SHEAR s of shear on the main runs' packings, 1 and 2 ranks (sector_cost_short.csv)")
+    p.add_argument("--rounds", type=int, default=2)
     p.add_argument("--out", default=os.path.join(ROOT, "bench", "results"))
     args = p.parse_args(argv)
     started = time.time()
     os.makedirs(args.out, exist_ok=True)
     work = os.path.join(ROOT, "runs", "bench_sector")
     os.makedirs(work, exist_ok=True)
+    if args.short_cost:
+        table = short_cost(args.liggghts, args.scene, args.sectors, args.seeds[0], work, args.short_cost, args.rounds)
+        table.to_csv(os.path.join(args.out, "sector_cost_short.csv"), index=False)
+        benchmeta.write_meta(args.out, "sector_cost_short", started)
+        print(table.to_string(index=False))
+        return
     rows, bands = [], []
     runs = [(sector, args.seeds[0]) for sector in args.sectors]
     runs += [(sector, seed) for sector in args.repeat for seed in args.seeds[1:]]

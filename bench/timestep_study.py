@@ -92,6 +92,14 @@ def expected(model, params, target):
     return None, work, peak
 
 
+def bond_range(params, target):
+    """Gap over which a bond pulls: f0/k_c, or the Willett rupture distance (eq. 8)."""
+    if params["cohesion"] == "linear_irreversible":
+        return F0 / KC
+    r_eff = cohesion_laws.effective_radius(R, R) if target == "pair" else 2.0 * R
+    return cohesion_laws.willett_rupture_distance(r_eff, params["Vb"], THETA)
+
+
 def run(liggghts, model, params, target, dt, work):
     out = os.path.join(work, "{}-{}-{:.4g}.txt".format(model.replace(" ", "_"), target, dt))
     t_c = contact_time(model, target)
@@ -127,6 +135,7 @@ def analyse(model, params, target, dt, trace, output):
     if w_exp is not None:
         lost = 0.5 * m * (SPEED ** 2 - v_after ** 2)
         row["work_error"] = abs(lost - w_exp) / w_exp
+        row["steps_per_bond_range"] = bond_range(params, target) / (SPEED * dt)
         row["bond_left"] = bool(gap[-1] < 1.0e-3)
     if peak_exp is not None:
         row["peak_overlap_error"] = abs(peak - peak_exp) / peak_exp
@@ -142,8 +151,12 @@ def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--liggghts", default=os.path.join(ROOT, "build", "liggghts"))
     p.add_argument("--out", default=os.path.join(ROOT, "bench", "results"))
+    p.add_argument("--plot-only", action="store_true", help="redraw the PNG from the CSV")
     args = p.parse_args(argv)
     started = time.time()
+    if args.plot_only:
+        plot(pd.read_csv(os.path.join(args.out, "timestep_study.csv")), os.path.join(args.out, "timestep_study.png"))
+        return
     work = os.path.join(ROOT, "runs", "bench_timestep")
     os.makedirs(work, exist_ok=True)
     os.makedirs(args.out, exist_ok=True)
@@ -167,8 +180,9 @@ def main(argv=None):
 def plot(table, path):
     metrics = [("restitution_error", "restitution coefficient"), ("work_error", "adhesive work of one rupture"),
                ("peak_overlap_error", "peak overlap")]
-    fig, axes = plt.subplots(1, 3, figsize=(16, 5))
-    for ax, (col, title) in zip(axes, metrics):
+    fig, axes = plt.subplots(2, 2, figsize=(14, 10))
+    axes = axes.ravel()
+    for ax, (col, title) in zip(axes[:3], metrics):
         for (model, target), g in table.groupby(["model", "target"], sort=False):
             if col not in g or g[col].isna().all():
                 continue
@@ -185,8 +199,21 @@ def plot(table, path):
         ax.set_ylabel("relative error")
         ax.set_title(title + " (x: failed)")
         ax.grid(True, which="both", alpha=0.3)
-    axes[0].legend(fontsize=7)
-    axes[1].legend(fontsize=7)
+    for ax in axes[:3]:
+        ax.legend(fontsize=7)
+    # The adhesive work is decided where the bond starts and ends: its error collapses when the
+    # step is measured against the time to cross the bond's range, not the contact time.
+    ax = axes[3]
+    adhesive = table[table["work_error"].notna()] if "work_error" in table else table.iloc[0:0]
+    for (model, target), g in adhesive.groupby(["model", "target"], sort=False):
+        ok = g[g["failed"].isna()] if "failed" in g else g
+        ax.loglog(ok["steps_per_bond_range"], ok["work_error"].clip(lower=1e-12), ("-" if target == "pair" else "--") + "o",
+                  ms=3, label="{} ({})".format(model, target))
+    ax.set_xlabel("steps per bond range: range / (v dt)")
+    ax.set_ylabel("relative error of the adhesive work")
+    ax.set_title("adhesive work against the step across the bond range")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=7)
     fig.suptitle("Time step against accuracy, free normal impact at {} m/s, r = {} mm (LIGGGHTS runs)".format(SPEED, R * 1e3))
     fig.tight_layout()
     fig.savefig(path, dpi=110)

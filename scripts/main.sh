@@ -5,7 +5,8 @@
 #  2. the demo split-bottom scene (inputs/in.splitbottom, model dry, 2 MPI ranks; the settled
 #     packing is kept in runs/packings/ and reused next time) -> runs/demo_dry/
 #  3. its coarse-graining (fields, shear band, yield locus) -> runs/post/demo_dry/
-# Environment: MODEL (default dry), NP (MPI ranks, default 2), SCENE (default demo).
+# Environment: MODEL (default dry), NP (MPI ranks, default 2), SCENE (default demo), SECTOR
+# (degrees; default: the scene's, 360 = the full ring).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/setup.sh"
@@ -16,12 +17,12 @@ export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 "$python" "$root/inputs/verify/run_cases.py" --liggghts "$root/build/liggghts" --out "$root/runs/verify"
 
 out="$root/runs/${scene}_${model}"
-fill=1
-[ -f "$root/runs/packings/${scene}.data" ] && fill=0
-echo "main: split-bottom scene $scene, model $model, $np ranks (fill $fill) -> $out"
+sector_var=()
+[ -n "${SECTOR:-}" ] && sector_var=(-var sector "$SECTOR")
+echo "main: split-bottom scene $scene, model $model, $np ranks (the packing in runs/packings/ is reused when there) -> $out"
 start=$(date +%s)
 (cd "$root/inputs" && mpirun -np "$np" --oversubscribe "$root/build/liggghts" -in in.splitbottom \
-    -var scene "$scene" -var model "$model" -var fill "$fill" -var out "$out" \
+    -var scene "$scene" -var model "$model" -var fill 2 "${sector_var[@]}" -var out "$out" \
     -var packing_dir "$root/runs/packings" -log "$out.log") | grep --line-buffered -E "^in.splitbottom|ERROR|^ +[0-9]+ +[0-9.e+-]+ +[0-9.e+-]+ " \
     | awk 'NR % 10 == 1 || /in.splitbottom|ERROR/ { print; fflush() }'
 echo "main: split-bottom run took $(( $(date +%s) - start )) s"

@@ -5,7 +5,9 @@ post-processing sees this run only), writes the cell's meshes for the filling st
 cylinders) and the shear stage, and ${OUT}/sector.in with the box and insertion planes of the
 simulated part of the ring (the full ring, or a periodic sector [0, SECTOR) degrees).
 
-    prepare.py OUT PACKING_DIR R_i R_s R_o FILL_HEIGHT WALL_HEIGHT R_MIN R_MAX SECTOR
+    prepare.py OUT PACKING_DIR R_i R_s R_o FILL_HEIGHT WALL_HEIGHT R_MIN R_MAX SECTOR PACKING
+
+${OUT}/sector.in also says whether PACKING exists (packing_exists, for -var fill 2).
 """
 import glob
 import math
@@ -34,7 +36,7 @@ def sector_box(r_o, start_deg, end_deg, margin):
     return min(xs) - margin, max(xs) + margin, min(ys) - margin, max(ys) + margin
 
 
-def write_sector_include(path, r_i, r_o, r_max, sector):
+def write_sector_include(path, r_i, r_o, r_max, sector, packing):
     """Variables for fill.in: sector_on, the box (it holds the meshes) and face 2's inward normal."""
     on = 0.0 < sector < 360.0
     margin = 2.0 * r_max
@@ -51,10 +53,11 @@ def write_sector_include(path, r_i, r_o, r_max, sector):
         f.write("variable box_ylo equal {!r}\nvariable box_yhi equal {!r}\n".format(box[2], box[3]))
         f.write("variable face2_nx equal {!r}\nvariable face2_ny equal {!r}\n".format(math.sin(angle), -math.cos(angle)))
         f.write("variable part_fraction equal {!r}\n".format(sector / 360.0 if on else 1.0))
+        f.write("variable packing_exists equal {}\n".format(1 if os.path.exists(packing) else 0))
 
 
 def main(argv):
-    out, packing_dir, r_i, r_s, r_o, fill_h, wall_h, r_min, r_max, sector = argv
+    out, packing_dir, r_i, r_s, r_o, fill_h, wall_h, r_min, r_max, sector, packing = argv
     sector = float(sector)
     os.makedirs(out, exist_ok=True)
     os.makedirs(packing_dir, exist_ok=True)
@@ -67,7 +70,7 @@ def main(argv):
     for stage, height in (("fill", fill_h), ("shear", wall_h)):
         generate_meshes.main(["--Ri", r_i, "--Rs", r_s, "--Ro", r_o, "--height", height,
                               "--r-min", r_min, "--out", os.path.join(out, "meshes", stage)] + extent)
-    write_sector_include(os.path.join(out, "sector.in"), float(r_i), float(r_o), float(r_max), sector)
+    write_sector_include(os.path.join(out, "sector.in"), float(r_i), float(r_o), float(r_max), sector, packing)
 
 
 if __name__ == "__main__":

@@ -14,13 +14,13 @@
 #include "fix_contact_history.h"
 #include "fix_move.h"
 #include "group.h"
-#include "irregular.h"
 #include "fix_property_atom.h"
 #include "fix_wall_gran.h"
 #include "force.h"
 #include "modify.h"
 #include "neighbor.h"
 #include "pair_gran.h"
+#include "sector/axial_balance.h"
 #include "sector/comm_sector.h"
 #include "sector/domain_sector.h"
 #include "sector/history_layout.h"
@@ -52,7 +52,6 @@ namespace Access = Wetgran::LibraryAccess;
 const int RESTART_VALUES = 5;      // cx, cy, start, angle, inner
 const int MOVE_LINEAR = 0;         // fix move's styles (enum in fix_move.cpp)
 const int MOVE_ROTATE = 2;
-const int BALANCE_BINS = 4096;     // resolution of the axial grain histogram
 
 } // namespace
 
@@ -174,54 +173,9 @@ void FixPeriodicSector::init()
 
 void FixPeriodicSector::setup_pre_exchange()
 {
-    if (zbalance_ && comm->procgrid[2] > 1) balanceAlongAxis();
-}
-
-// With decomposition along the axis only, equal slabs of a tall box leave ranks empty (a settled
-// bed fills its lower part): at the start of every run the slabs are cut at equal grain counts.
-void FixPeriodicSector::balanceAlongAxis()
-{
-    const int ranks = comm->procgrid[2];
-    const double lo = domain->boxlo[2], height = domain->prd[2];
-    std::vector<double> counts(BALANCE_BINS, 0.0), total(BALANCE_BINS, 0.0);
-    double **x = atom->x;
-    for (int i = 0; i < atom->nlocal; ++i) {
-        int bin = static_cast<int>((x[i][2] - lo) / height * BALANCE_BINS);
-        counts[std::max(0, std::min(BALANCE_BINS - 1, bin))] += 1.0;
-    }
-    MPI_Allreduce(&counts[0], &total[0], BALANCE_BINS, MPI_DOUBLE, MPI_SUM, world);
-    double grains = 0.0;
-    for (int b = 0; b < BALANCE_BINS; ++b) grains += total[b];
-    if (grains < ranks) return;
-
-    // Ideal cuts at equal counts, then no slab thinner than the neighbour skin: LIGGGHTS moves a
-    // grain by one rank per re-neighbouring, and a grain moves at most half the skin in between.
-    std::vector<double> cut(ranks + 1, 0.0);
-    cut[ranks] = 1.0;
-    double cumulative = 0.0;
-    int next = 1;
-    for (int b = 0; b < BALANCE_BINS && next < ranks; ++b) {
-        cumulative += total[b];
-        while (next < ranks && cumulative >= grains * next / ranks) cut[next++] = static_cast<double>(b + 1) / BALANCE_BINS;
-    }
-    for (; next < ranks; ++next) cut[next] = 1.0;
-    const double thinnest = neighbor->skin / height;
-    if (ranks * thinnest >= 1.0) return;
-    for (int k = 1; k < ranks; ++k) cut[k] = std::max(cut[k], cut[k - 1] + thinnest);
-    for (int k = ranks - 1; k >= 1; --k) cut[k] = std::min(cut[k], cut[k + 1] - thinnest);
-    double *split = comm->zsplit;
-    for (int k = 0; k <= ranks; ++k) split[k] = cut[k];
-    comm->uniform = 0;
-    domain->set_local_box();
-    Irregular *irregular = new Irregular(lmp);
-    irregular->migrate_atoms();
-    delete irregular;
-    if (comm->me == 0 && screen && !balanceReported_) {
-        balanceReported_ = true;
-        fprintf(screen, "fix periodic/sector: slabs along z cut at equal grain counts (at every run start), first:");
-        for (int k = 1; k < ranks; ++k) fprintf(screen, " %g", lo + split[k] * height);
-        fprintf(screen, " m\n");
-    }
+    if (!zbalance_ || comm->procgrid[2] < 2) return;
+    Wetgran::balanceSlabsAlongZ(lmp, comm->me == 0 && !balanceReported_ ? screen : 0);
+    balanceReported_ = true;
 }
 
 void FixPeriodicSector::collectPrescribedMotions()

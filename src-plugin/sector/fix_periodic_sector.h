@@ -57,7 +57,6 @@ private:
     void checkSetup();
     void collectHistoryLayouts();
     void collectPrescribedMotions();
-    void balanceAlongAxis();
     void rotateGrain(int i, int sign);
 
     Wetgran::SectorGeometry *geometry_;

@@ -1,0 +1,59 @@
+#include "sector/axial_balance.h"
+
+#include <mpi.h>
+#include <algorithm>
+#include <vector>
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "irregular.h"
+#include "lammps.h"
+#include "neighbor.h"
+
+namespace {
+const int BINS = 4096; // resolution of the axial grain histogram
+}
+
+void Wetgran::balanceSlabsAlongZ(LAMMPS_NS::LAMMPS *lmp, FILE *report)
+{
+    LAMMPS_NS::Comm *comm = lmp->comm;
+    LAMMPS_NS::Domain *domain = lmp->domain;
+    const int ranks = comm->procgrid[2];
+    const double lo = domain->boxlo[2], height = domain->prd[2];
+    std::vector<double> counts(BINS, 0.0), total(BINS, 0.0);
+    double **x = lmp->atom->x;
+    for (int i = 0; i < lmp->atom->nlocal; ++i) {
+        const int bin = static_cast<int>((x[i][2] - lo) / height * BINS);
+        counts[std::max(0, std::min(BINS - 1, bin))] += 1.0;
+    }
+    MPI_Allreduce(&counts[0], &total[0], BINS, MPI_DOUBLE, MPI_SUM, lmp->world);
+    double grains = 0.0;
+    for (int b = 0; b < BINS; ++b) grains += total[b];
+    const double thinnest = lmp->neighbor->skin / height;
+    if (grains < ranks || ranks * thinnest >= 1.0) return;
+
+    // Ideal cuts at equal counts, then no slab thinner than the skin.
+    std::vector<double> cut(ranks + 1, 0.0);
+    cut[ranks] = 1.0;
+    double cumulative = 0.0;
+    int next = 1;
+    for (int b = 0; b < BINS && next < ranks; ++b) {
+        cumulative += total[b];
+        while (next < ranks && cumulative >= grains * next / ranks) cut[next++] = static_cast<double>(b + 1) / BINS;
+    }
+    for (; next < ranks; ++next) cut[next] = 1.0;
+    for (int k = 1; k < ranks; ++k) cut[k] = std::max(cut[k], cut[k - 1] + thinnest);
+    for (int k = ranks - 1; k >= 1; --k) cut[k] = std::min(cut[k], cut[k + 1] - thinnest);
+
+    std::copy(cut.begin(), cut.end(), comm->zsplit);
+    comm->uniform = 0;
+    domain->set_local_box();
+    LAMMPS_NS::Irregular irregular(lmp);
+    irregular.migrate_atoms();
+    if (report) {
+        fprintf(report, "fix periodic/sector: slabs along z cut at equal grain counts (at every run start), first:");
+        for (int k = 1; k < ranks; ++k) fprintf(report, " %g", lo + cut[k] * height);
+        fprintf(report, " m\n");
+    }
+}

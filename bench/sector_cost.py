@@ -69,7 +69,7 @@ def short_cost(liggghts, scene, sectors, seed, work, t_shear, rounds):
     for k in range(rounds):
         for nprocs in (1, 2):
             for sector in sectors:
-                packing = os.path.join(work, "packings_seed{}".format(seed), "{}_sector{:g}.data".format(scene, sector))
+                packing = os.path.join(work, "packings_seed{}".format(seed), "{}_sector{}.data".format(scene, sector))
                 out = os.path.join(work, "short_{:g}_np{}".format(sector, nprocs))
                 cmd = [liggghts, "-in", os.path.join(ROOT, "inputs", "in.splitbottom"), "-log", "none",
                        "-var", "here", os.path.join(ROOT, "inputs"), "-var", "scene", scene, "-var", "sector", str(sector),
@@ -80,6 +80,8 @@ def short_cost(liggghts, scene, sectors, seed, work, t_shear, rounds):
                 text = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, errors="replace",
                                       env=run_cases.mpi_env(), cwd=work).stdout
                 loops = LOOP.findall(text)
+                if not loops:
+                    raise RuntimeError("{} failed:\n{}".format(" ".join(cmd), text[-2000:]))
                 seconds, steps, grains = float(loops[0][0]), int(loops[0][2]), int(loops[0][3])
                 rows.append({"sector_deg": sector, "nprocs": nprocs, "round": k, "seconds": seconds, "steps": steps,
                              "grains": grains, "us_per_grain_step": 1e6 * seconds * nprocs / (steps * grains)})

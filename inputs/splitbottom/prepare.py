@@ -3,15 +3,18 @@
 packing directories, removes the dumps of an earlier run in the output directory (so that
 post-processing sees this run only), writes the cell's meshes for the filling stage (tall
 cylinders) and the shear stage, and ${OUT}/sector.in with the box and insertion planes of the
-simulated part of the ring (the full ring, or a periodic sector [0, SECTOR) degrees).
+simulated part of the ring (the full ring, or a periodic sector [0, SECTOR) degrees). The
+meshes of a sector reach past its faces (mesh_overhang_deg); the rotating ones also back by the
+rotation of the run, F_ROT x T_SHEAR turns.
 
-    prepare.py OUT PACKING_DIR R_i R_s R_o FILL_HEIGHT WALL_HEIGHT R_MIN R_MAX SECTOR PACKING
+    prepare.py OUT PACKING_DIR R_i R_s R_o FILL_HEIGHT WALL_HEIGHT R_MIN R_MAX SECTOR PACKING F_ROT T_SHEAR
 
 ${OUT}/sector.in also says whether PACKING exists (packing_exists, for -var fill 2).
 """
 import glob
 import math
 import os
+import shutil
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -26,25 +29,27 @@ def mesh_overhang_deg(r_i, r_max):
     return math.degrees(4.0 * r_max / r_i)
 
 
-def sector_box(r_o, start_deg, end_deg, margin):
-    """Bounding box (x, y) of the disk sector [start, end] of radius r_o (and its apex), plus a margin."""
-    xs, ys = [0.0], [0.0]
-    for k in range(721):
-        phi = math.radians(start_deg + (end_deg - start_deg) * k / 720.0)
-        xs.append(r_o * math.cos(phi))
-        ys.append(r_o * math.sin(phi))
-    return min(xs) - margin, max(xs) + margin, min(ys) - margin, max(ys) + margin
+ROTATING_PARTS = ("outer_cylinder", "bottom_outer")
 
 
-def write_sector_include(path, r_i, r_o, r_max, sector, packing):
-    """Variables for fill.in: sector_on, the box (it holds the meshes) and face 2's inward normal."""
+def mesh_extents(sector, overhang, rotation):
+    """(start, end) in degrees of the static and of the rotating meshes of a sector, or None
+    (full ring). The rotating ones (outer cylinder, bottom ring) turn counter-clockwise by
+    `rotation` over the run: they start that much earlier, so that they cover the sector to the
+    end; when that would close the ring, they are full rings."""
+    static = (-overhang, sector + overhang)
+    if sector + 2.0 * overhang + rotation >= 360.0:
+        return static, None
+    return static, (-overhang - rotation, sector + overhang)
+
+
+def write_sector_include(path, r_o, r_max, sector, packing):
+    """Variables for fill.in: sector_on, the box and face 2's inward normal. The box is the full
+    ring's also for a sector: it then holds the rotating meshes for any length of run, also when
+    a packing is reused for a longer shear (empty bins cost LIGGGHTS next to nothing)."""
     on = 0.0 < sector < 360.0
     margin = 2.0 * r_max
-    if on:
-        overhang = mesh_overhang_deg(r_i, r_max)
-        box = sector_box(r_o, -overhang, sector + overhang, margin)
-    else:
-        box = (-r_o - margin, r_o + margin, -r_o - margin, r_o + margin)
+    box = (-r_o - margin, r_o + margin, -r_o - margin, r_o + margin)
     angle = math.radians(sector)
     with open(path, "w") as f:
         f.write("# Written by splitbottom/prepare.py: the simulated part of the ring.\n")
@@ -57,20 +62,32 @@ def write_sector_include(path, r_i, r_o, r_max, sector, packing):
 
 
 def main(argv):
-    out, packing_dir, r_i, r_s, r_o, fill_h, wall_h, r_min, r_max, sector, packing = argv
+    out, packing_dir, r_i, r_s, r_o, fill_h, wall_h, r_min, r_max, sector, packing, f_rot, t_shear = argv
     sector = float(sector)
+    rotation = 360.0 * float(f_rot) * float(t_shear)  # degrees the ring turns in the shear stage
     os.makedirs(out, exist_ok=True)
     os.makedirs(packing_dir, exist_ok=True)
     for old in glob.glob(os.path.join(out, "*.dump")) + glob.glob(os.path.join(out, "*.vtk")):
         os.remove(old)
-    extent = []
-    if 0.0 < sector < 360.0:
-        overhang = mesh_overhang_deg(float(r_i), float(r_max))
-        extent = ["--start={!r}".format(-overhang), "--end={!r}".format(sector + overhang)]
+    on = 0.0 < sector < 360.0
+    static, rotating = mesh_extents(sector, mesh_overhang_deg(float(r_i), float(r_max)), rotation) if on else (None, None)
+
+    def meshes(directory, height, extent):
+        args = ["--Ri", r_i, "--Rs", r_s, "--Ro", r_o, "--height", height, "--r-min", r_min, "--out", directory]
+        if extent:
+            args += ["--start={!r}".format(extent[0]), "--end={!r}".format(extent[1])]
+        generate_meshes.main(args)
+
     for stage, height in (("fill", fill_h), ("shear", wall_h)):
-        generate_meshes.main(["--Ri", r_i, "--Rs", r_s, "--Ro", r_o, "--height", height,
-                              "--r-min", r_min, "--out", os.path.join(out, "meshes", stage)] + extent)
-    write_sector_include(os.path.join(out, "sector.in"), float(r_i), float(r_o), float(r_max), sector, packing)
+        directory = os.path.join(out, "meshes", stage)
+        meshes(directory, height, static)
+        if on and stage == "shear":
+            # The rotating parts, with their own extent (full rings when `rotating` is None).
+            rot_dir = os.path.join(directory, "rotating")
+            meshes(rot_dir, height, rotating)
+            for part in ROTATING_PARTS:
+                shutil.move(os.path.join(rot_dir, part + ".stl"), os.path.join(directory, part + ".stl"))
+    write_sector_include(os.path.join(out, "sector.in"), float(r_o), float(r_max), sector, packing)
 
 
 if __name__ == "__main__":

@@ -15,7 +15,7 @@ namespace {
 const int BINS = 4096; // resolution of the axial grain histogram
 }
 
-void Wetgran::balanceSlabsAlongZ(LAMMPS_NS::LAMMPS *lmp, FILE *report)
+bool Wetgran::balanceSlabsAlongZ(LAMMPS_NS::LAMMPS *lmp, FILE *report)
 {
     LAMMPS_NS::Comm *comm = lmp->comm;
     LAMMPS_NS::Domain *domain = lmp->domain;
@@ -31,7 +31,7 @@ void Wetgran::balanceSlabsAlongZ(LAMMPS_NS::LAMMPS *lmp, FILE *report)
     double grains = 0.0;
     for (int b = 0; b < BINS; ++b) grains += total[b];
     const double thinnest = lmp->neighbor->skin / height;
-    if (grains < ranks || ranks * thinnest >= 1.0) return;
+    if (grains < ranks || ranks * thinnest >= 1.0) return false;
 
     // Ideal cuts at equal counts, then no slab thinner than the skin.
     std::vector<double> cut(ranks + 1, 0.0);
@@ -56,4 +56,5 @@ void Wetgran::balanceSlabsAlongZ(LAMMPS_NS::LAMMPS *lmp, FILE *report)
         for (int k = 1; k < ranks; ++k) fprintf(report, " %g", lo + cut[k] * height);
         fprintf(report, " m\n");
     }
+    return true;
 }

@@ -13,8 +13,9 @@ namespace LAMMPS_NS { class LAMMPS; }
 namespace Wetgran {
 // Collective. No slab is made thinner than the neighbour skin (LIGGGHTS moves a grain by one
 // rank per re-neighbouring, and a grain moves at most half the skin in between). `report`:
-// where to print the cuts (null: nowhere).
-void balanceSlabsAlongZ(LAMMPS_NS::LAMMPS *lmp, FILE *report);
+// where to print the cuts (null: nowhere). Returns false when it left the slabs as they were
+// (fewer grains than ranks, or a box too low for slabs of the skin's thickness).
+bool balanceSlabsAlongZ(LAMMPS_NS::LAMMPS *lmp, FILE *report);
 }
 
 #endif

@@ -174,8 +174,7 @@ void FixPeriodicSector::init()
 void FixPeriodicSector::setup_pre_exchange()
 {
     if (!zbalance_ || comm->procgrid[2] < 2) return;
-    Wetgran::balanceSlabsAlongZ(lmp, comm->me == 0 && !balanceReported_ ? screen : 0);
-    balanceReported_ = true;
+    if (Wetgran::balanceSlabsAlongZ(lmp, comm->me == 0 && !balanceReported_ ? screen : 0)) balanceReported_ = true;
 }
 
 void FixPeriodicSector::collectPrescribedMotions()

@@ -84,11 +84,16 @@ def main(argv=None):
             rows.append(dict(run(args.liggghts, args.packing, work, model, extra, 2, args.t_shear, args.sector), round=k))
             print("round {} {:24s} {:.2f} s on 2 ranks".format(k, rows[-1]["config"], rows[-1]["seconds"]), flush=True)
     table = pd.DataFrame(rows)
+    # The VM's speed drifts between rounds by up to 40%: the ratio to dry measured within each
+    # round (interleaved), then its median over the rounds, is the robust number.
+    dry_by_round = table[(table["config"] == "dry") & (table["nprocs"] == 1)].set_index("round")["seconds"]
+    table["ratio_in_round"] = table["seconds"] / table["round"].map(dry_by_round)
     best = table.groupby(["config", "nprocs"], sort=False).agg(
         seconds=("seconds", "min"), neighbours_per_grain=("neighbours_per_grain", "first"),
         us_per_grain_step=("us_per_grain_step", "min"), steps=("steps", "first"), grains=("grains", "first"),
         spread=("seconds", lambda x: x.max() / x.min() - 1.0), contacts_at_end=("contacts_at_end", "first"),
-        drag_at_end=("drag_at_end", "first")).reset_index()
+        drag_at_end=("drag_at_end", "first"), ratio_median=("ratio_in_round", "median"),
+        ratio_min=("ratio_in_round", "min"), ratio_max=("ratio_in_round", "max")).reset_index()
     dry1 = best[(best["config"] == "dry") & (best["nprocs"] == 1)]["seconds"].iloc[0]
     best["ratio_to_dry_1rank"] = best["seconds"] / dry1
     # Per pair: time per step per neighbour-list pair (LIGGGHTS' half list: neighbours per grain

@@ -7,8 +7,9 @@ only the varied parameter differs; the reference is the first configuration.
     /usr/bin/python3 bench/scene_fidelity.py [--scene demo] [--sector 90] [--nprocs 2]
 
 Tolerance of a "faithful" variant (against the reference): R_c(z) within max(2 sigma, 1 mm) at
-every height both fit, W(z) within 30% on average, mu_m (through the origin) within 2 sigma;
-and the inertial number in the band stays below 1e-2 (quasi-static). Writes
+every height both fit below the free surface (the top row, where the erf fit is least
+constrained, is left out), W(z) there within 30% on average, mu_m (through the origin) within
+2 sigma; and the inertial number in the band stays below 1e-2 (quasi-static). Writes
 bench/results/scene_fidelity.csv and .png; runs in runs/bench_fidelity.
 """
 import argparse
@@ -74,9 +75,20 @@ def run(liggghts, args, work, name, overrides, fill):
             "inertial_number_band": float(in_band["inertial_number"].median()) if len(in_band) else float("nan")}
 
 
+def reload(work, name, csv):
+    """A finished variant: its summary from runs/bench_fidelity/post, its cost from the CSV."""
+    out = re.sub(r"[^A-Za-z0-9]+", "_", name).strip("_")
+    summary = json.load(open(os.path.join(work, "post", out, "summary.json")))
+    row = pd.read_csv(csv).set_index("variant").loc[name]
+    return {"name": name, "shear_s": float(row["shear_s"]), "steps": int(row["steps"]), "grains": int(row["grains"]),
+            "band": pd.DataFrame(summary["shear_band"]), "locus": summary["yield_locus"],
+            "inertial_number_band": float(row["inertial_number_band"])}
+
+
 def compare(ref, var):
     a, b = ref["band"].set_index("z"), var["band"].set_index("z")
     common = a.index.intersection(b.index)
+    common = common[common < common.max()]  # below the free surface
     dr = (b.loc[common, "R_c"] - a.loc[common, "R_c"]).abs()
     sig = np.hypot(a.loc[common, "R_c_err"], b.loc[common, "R_c_err"])
     rc_ok = bool(len(common) >= 3 and (dr <= np.maximum(2 * sig, 1e-3)).all())
@@ -96,6 +108,7 @@ def main(argv=None):
     p.add_argument("--sector", type=float, default=90)
     p.add_argument("--nprocs", type=int, default=2)
     p.add_argument("--out", default=os.path.join(ROOT, "bench", "results"))
+    p.add_argument("--reanalyse", action="store_true", help="compare the runs already made again (no LIGGGHTS)")
     args = p.parse_args(argv)
     started = time.time()
     work = os.path.join(ROOT, "runs", "bench_fidelity")
@@ -103,6 +116,9 @@ def main(argv=None):
     os.makedirs(args.out, exist_ok=True)
     results = []
     for k, (name, overrides) in enumerate(VARIANTS):
+        if args.reanalyse:
+            results.append(reload(work, name, os.path.join(args.out, "scene_fidelity.csv")))
+            continue
         results.append(run(args.liggghts, args, work, name, overrides, fill=1 if k == 0 else 0))
         print(name, "{:.1f} s".format(results[-1]["shear_s"]), flush=True)
     ref = results[0]

@@ -62,14 +62,14 @@ def run_scene(liggghts, scene, sector, nprocs, work, extra, seed):
         "fill_s": sum(t for t, _, _ in loops[:-2]), "wall_s": wall, "t_shear": info["t_shear"]}
 
 
-def short_cost(liggghts, scene, sectors, seed, work, t_shear, rounds):
+def short_cost(liggghts, scene, sectors, packing_dir, work, t_shear, rounds):
     """Shear-only cost on the packings of the main runs, on 1 and 2 ranks, interleaved, best of
     `rounds`: separates the seam's own overhead (1 rank) from that of decomposing along z."""
     rows = []
     for k in range(rounds):
         for nprocs in (1, 2):
             for sector in sectors:
-                packing = os.path.join(work, "packings_seed{}".format(seed), "{}_sector{}.data".format(scene, sector))
+                packing = os.path.join(packing_dir, "{}_sector{}.data".format(scene, sector))
                 out = os.path.join(work, "short_{:g}_np{}".format(sector, nprocs))
                 cmd = [liggghts, "-in", os.path.join(ROOT, "inputs", "in.splitbottom"), "-log", "none",
                        "-var", "here", os.path.join(ROOT, "inputs"), "-var", "scene", scene, "-var", "sector", str(sector),
@@ -122,6 +122,7 @@ def main(argv=None):
     p.add_argument("--short-cost", type=float, metavar="T_SHEAR",
                    help="only time T_SHEAR s of shear on the main runs' packings, 1 and 2 ranks (sector_cost_short.csv)")
     p.add_argument("--rounds", type=int, default=2)
+    p.add_argument("--packing-dir", help="packings for --short-cost (default: those of the main runs' first seed)")
     p.add_argument("--out", default=os.path.join(ROOT, "bench", "results"))
     args = p.parse_args(argv)
     started = time.time()
@@ -129,7 +130,8 @@ def main(argv=None):
     work = os.path.join(ROOT, "runs", "bench_sector")
     os.makedirs(work, exist_ok=True)
     if args.short_cost:
-        table = short_cost(args.liggghts, args.scene, args.sectors, args.seeds[0], work, args.short_cost, args.rounds)
+        packing_dir = os.path.abspath(args.packing_dir or os.path.join(work, "packings_seed{}".format(args.seeds[0])))
+        table = short_cost(args.liggghts, args.scene, args.sectors, packing_dir, work, args.short_cost, args.rounds)
         table.to_csv(os.path.join(args.out, "sector_cost_short.csv"), index=False)
         benchmeta.write_meta(args.out, "sector_cost_short", started)
         print(table.to_string(index=False))

@@ -366,6 +366,8 @@ double FixPeriodicSector::compute_scalar()
 
 void FixPeriodicSector::write_restart(FILE *fp)
 {
+    if (!geometry_)
+        error->all(FLERR, "fix periodic/sector: no sector to write to the restart file (none given, none read)");
     if (comm->me != 0) return;
     double values[RESTART_VALUES] = {geometry_->cx(), geometry_->cy(), geometry_->startDeg(),
                                      geometry_->angleDeg(), geometry_->rInner()};

@@ -164,3 +164,24 @@ def test_restart_with_a_different_sector_is_refused(liggghts, scenes, tmp_path):
     proc = sc.run_cases.run_deck(liggghts, deck, v, str(tmp_path), check=False)
     assert proc.returncode != 0
     assert "differs from the restart file's" in proc.stdout, proc.stdout[-2000:]
+
+
+@pytest.mark.parametrize("atom_style,extra", [("ellipsoid", ""), ("atomic", "mass 1 1.0")], ids=["ellipsoid", "atomic"])
+def test_grains_it_cannot_map_are_refused(liggghts, tmp_path, atom_style, extra):
+    """Particle kinds without a radius and an angular velocity (the sector maps spheres only)."""
+    deck = tmp_path / "in.kind"
+    deck.write_text("""
+atom_style {style}
+boundary f f f
+newton off
+processors 1 1 *
+units si
+region box block -0.04 0.04 -0.04 0.04 0 0.01 units box
+create_box 1 box
+{extra}
+fix seam all periodic/sector axis z center 0 0 start 0 angle 90 inner 0.01
+run 0
+""".format(style=atom_style, extra=extra))
+    proc = sc.run_cases.run_deck(liggghts, str(deck), {}, str(tmp_path), check=False)
+    assert proc.returncode != 0
+    assert "fix periodic/sector: needs spherical grains" in proc.stdout, proc.stdout[-2000:]

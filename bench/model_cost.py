@@ -13,7 +13,6 @@ The packing must belong to the scene and sector (written by `in.splitbottom -var
 import argparse
 import os
 import re
-import subprocess
 import sys
 import time
 
@@ -22,8 +21,7 @@ import pandas as pd
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "bench"))
 import benchmeta  # noqa: E402
-sys.path.insert(0, os.path.join(ROOT, "inputs", "verify"))
-import run_cases  # noqa: E402
+import splitbottom_runs  # noqa: E402
 
 CONFIGS = [("dry", {}), ("linear_irreversible", {}), ("willett", {"Vb": 4.2e-12}),
            ("willett", {"Vb": 42e-12}), ("willett", {"Vb": 130e-12}), ("sjkr", {}), ("easo", {}),
@@ -36,22 +34,11 @@ THERMO = re.compile(r"^\s+(\d+)\s+([-\d.e+]+)\s+([-\d.e+]+)\s+(\d+)\s+(\d+)\s+([
 def run(liggghts, packing, work, model, extra, nprocs, t_shear, sector):
     name = model + "".join("_{}{:g}".format(k, v * 1e12) for k, v in extra.items())
     out = os.path.join(work, "{}_np{}".format(name, nprocs))
-    cmd = [liggghts, "-in", os.path.join(ROOT, "inputs", "in.splitbottom"), "-log", "none",
-           "-var", "here", os.path.join(ROOT, "inputs"), "-var", "model", model, "-var", "fill", "0",
-           "-var", "packing", os.path.abspath(packing), "-var", "out", out,
-           "-var", "t_shear", str(t_shear), "-var", "t_avg", str(t_shear / 2), "-var", "dt_out", str(t_shear / 2),
-           "-var", "sector", str(sector)]
-    for k, v in extra.items():
-        cmd += ["-var", k, str(v)]
-    if nprocs > 1:
-        cmd = run_cases.mpi_command(nprocs) + cmd
-    text = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                          errors="replace", env=run_cases.mpi_env(), cwd=work).stdout
-    loops = re.findall(r"Loop time of ([\d.e+-]+) on \d+ procs for (\d+) steps with (\d+) atoms", text)
+    variables = dict(model=model, fill=0, packing=os.path.abspath(packing), out=out, t_shear=t_shear,
+                     t_avg=t_shear / 2, dt_out=t_shear / 2, sector=sector, **extra)
+    text, loops = splitbottom_runs.run(liggghts, work, variables, nprocs)
     neighs = re.findall(r"Ave neighs/atom = ([\d.e+-]+)", text)
-    if not loops:
-        raise RuntimeError("{} failed:\n{}".format(" ".join(cmd), text[-2000:]))
-    seconds, steps, atoms = float(loops[0][0]), int(loops[0][1]), int(loops[0][2])  # before the dumps
+    seconds, steps, atoms = loops[0]  # before the dumps
     # The physics at the end of the first stage (contacts of free grains, drag of the ring): the
     # same on 1 and 2 ranks to within the divergence of round-off.
     thermo = [m for m in THERMO.findall(text) if int(m[0]) == steps]

@@ -16,7 +16,6 @@ import argparse
 import json
 import os
 import re
-import subprocess
 import sys
 import time
 
@@ -27,14 +26,12 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "inputs", "verify"))
 sys.path.insert(0, ROOT)
 sys.path.insert(0, os.path.join(ROOT, "bench"))
 import benchmeta  # noqa: E402
-import run_cases  # noqa: E402
+import splitbottom_runs  # noqa: E402
 from postproc import cli  # noqa: E402
 
-LOOP = re.compile(r"Loop time of ([\d.e+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
 ROTATION = 0.06  # turns of the ring in the demo (f_rot 0.05 1/s x 1.2 s); kept when f_rot varies
 
 # name, -var overrides (the reference first)
@@ -51,26 +48,17 @@ VARIANTS = [
 
 def run(liggghts, args, work, name, overrides, fill):
     out = os.path.join(work, re.sub(r"[^A-Za-z0-9]+", "_", name).strip("_"))
-    cmd = [liggghts, "-in", os.path.join(ROOT, "inputs", "in.splitbottom"), "-log", "none",
-           "-var", "here", os.path.join(ROOT, "inputs"), "-var", "scene", args.scene, "-var", "sector", str(args.sector),
-           "-var", "out", out, "-var", "packing_dir", os.path.join(work, "packings"), "-var", "fill", str(fill)]
-    for k, v in overrides.items():
-        cmd += ["-var", k, str(v)]
-    if args.nprocs > 1:
-        cmd = run_cases.mpi_command(args.nprocs) + cmd
-    text = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, errors="replace",
-                          env=run_cases.mpi_env(), cwd=work).stdout
-    loops = LOOP.findall(text)
-    if "in.splitbottom: done" not in text:
-        raise RuntimeError("{} failed:\n{}".format(" ".join(cmd), text[-3000:]))
+    variables = dict(scene=args.scene, sector=args.sector, out=out, packing_dir=os.path.join(work, "packings"),
+                     fill=fill, **overrides)
+    _, loops = splitbottom_runs.run(liggghts, work, variables, args.nprocs)
     shear = loops[-2:]
     post = os.path.join(work, "post")
     cli.main([out, "--out", post])
     summary = json.load(open(os.path.join(post, os.path.basename(out), "summary.json")))
     fields = pd.read_csv(os.path.join(post, os.path.basename(out), "fields.csv"))
     in_band = fields[(fields["strain_rate"] > 0.5 * fields["strain_rate"].max())]
-    return {"name": name, "shear_s": sum(float(t) for t, _, _, _ in shear),
-            "steps": sum(int(s) for _, _, s, _ in shear), "grains": int(shear[-1][3]),
+    return {"name": name, "shear_s": sum(t for t, _, _ in shear),
+            "steps": sum(s for _, s, _ in shear), "grains": shear[-1][2],
             "band": pd.DataFrame(summary["shear_band"]), "locus": summary["yield_locus"],
             "inertial_number_band": float(in_band["inertial_number"].median()) if len(in_band) else float("nan")}
 

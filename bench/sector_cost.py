@@ -15,8 +15,6 @@ statistics, which is what the comparison is about.
 import argparse
 import json
 import os
-import re
-import subprocess
 import sys
 import time
 
@@ -29,31 +27,18 @@ import pandas as pd  # noqa: E402
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "bench"))
 import benchmeta  # noqa: E402
-sys.path.insert(0, os.path.join(ROOT, "inputs", "verify"))
 sys.path.insert(0, ROOT)
-import run_cases  # noqa: E402
+import splitbottom_runs  # noqa: E402
 from postproc import cli  # noqa: E402
-
-LOOP = re.compile(r"Loop time of ([\d.e+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
 
 
 def run_scene(liggghts, scene, sector, nprocs, work, extra, seed):
     out = os.path.join(work, "{}_sector{:g}_seed{}".format(scene, sector, seed))
-    cmd = [liggghts, "-in", os.path.join(ROOT, "inputs", "in.splitbottom"), "-log", os.path.join(work, "log_{:g}".format(sector)),
-           "-var", "here", os.path.join(ROOT, "inputs"), "-var", "scene", scene, "-var", "sector", str(sector),
-           "-var", "out", out, "-var", "packing_dir", os.path.join(work, "packings_seed{}".format(seed)),
-           "-var", "seed", str(seed)]
-    for k, v in extra.items():
-        cmd += ["-var", k, str(v)]
-    if nprocs > 1:
-        cmd = run_cases.mpi_command(nprocs) + cmd
+    variables = dict(scene=scene, sector=sector, out=out, packing_dir=os.path.join(work, "packings_seed{}".format(seed)),
+                     seed=seed, **extra)
     start = time.time()
-    text = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, errors="replace",
-                          env=run_cases.mpi_env(), cwd=work).stdout
+    text, loops = splitbottom_runs.run(liggghts, work, variables, nprocs)
     wall = time.time() - start
-    loops = [(float(a), int(s), int(n)) for a, _, s, n in LOOP.findall(text)]
-    if "in.splitbottom: done" not in text or len(loops) < 3:
-        raise RuntimeError("{} failed:\n{}".format(" ".join(cmd), text[-3000:]))
     shear = loops[-2:]  # the shear stage: before the window, and the window
     info = json.load(open(os.path.join(out, "run_info.json")))
     return out, {
@@ -71,18 +56,10 @@ def short_cost(liggghts, scene, sectors, packing_dir, work, t_shear, rounds):
             for sector in sectors:
                 packing = os.path.join(packing_dir, "{}_sector{}.data".format(scene, sector))
                 out = os.path.join(work, "short_{:g}_np{}".format(sector, nprocs))
-                cmd = [liggghts, "-in", os.path.join(ROOT, "inputs", "in.splitbottom"), "-log", "none",
-                       "-var", "here", os.path.join(ROOT, "inputs"), "-var", "scene", scene, "-var", "sector", str(sector),
-                       "-var", "fill", "0", "-var", "packing", packing, "-var", "out", out,
-                       "-var", "t_shear", str(t_shear), "-var", "t_avg", str(t_shear / 2), "-var", "dt_out", str(t_shear / 2)]
-                if nprocs > 1:
-                    cmd = run_cases.mpi_command(nprocs) + cmd
-                text = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, errors="replace",
-                                      env=run_cases.mpi_env(), cwd=work).stdout
-                loops = LOOP.findall(text)
-                if not loops:
-                    raise RuntimeError("{} failed:\n{}".format(" ".join(cmd), text[-2000:]))
-                seconds, steps, grains = float(loops[0][0]), int(loops[0][2]), int(loops[0][3])
+                variables = dict(scene=scene, sector=sector, fill=0, packing=packing, out=out, t_shear=t_shear,
+                                 t_avg=t_shear / 2, dt_out=t_shear / 2)
+                _, loops = splitbottom_runs.run(liggghts, work, variables, nprocs)
+                seconds, steps, grains = loops[0]
                 rows.append({"sector_deg": sector, "nprocs": nprocs, "round": k, "seconds": seconds, "steps": steps,
                              "grains": grains, "us_per_grain_step": 1e6 * seconds * nprocs / (steps * grains)})
                 print(json.dumps(rows[-1]), flush=True)

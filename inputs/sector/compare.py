@@ -23,7 +23,7 @@ def last_snapshot(path):
 
 
 def rotate_xy(vec, phi):
-    """Rotates the x-y components of rows of 3-vectors by angles phi (radians, per row)."""
+    """Rotates the x-y components of rows of 3-vectors by phi (radians: one angle, or one per row)."""
     c, s = np.cos(phi), np.sin(phi)
     out = vec.copy()
     out[:, 0] = c * vec[:, 0] - s * vec[:, 1]

@@ -2,15 +2,22 @@
 """Grains for the sector checks: one set in a sector, and the full ring built from rotated copies
 of the same set (copy k turned by k * angle, tags k * N + t). Written as LIGGGHTS data files
 (atom_style granular) with velocities: a rigid rotation about z plus a small random part, so
-that grains cross the seam while they settle under gravity.
+that grains cross the seam.
 
-    make_grains.py --angle 90 --start 0 --copies 4 --out DIR   ->  DIR/sector.data, DIR/ring.data
+    make_grains.py --chains --angle 90 --copies 4 --out DIR   ->  DIR/sector.data, DIR/ring.data
+
+--chains: the scene of the tests (sector_cases.py), chains of touching grains rolling against
+the outer wall, not chaotic. Without it: a jittered lattice that falls and settles, and
+--settled DUMP: a settled bed put in rigid rotation; both collide, and there the ring's own
+copies drift apart within ~1000 steps (the round-off floor that doc/periodic_sector.md cites).
 """
 import argparse
 import math
 import os
 
 import numpy as np
+
+from compare import last_snapshot, rotate_xy
 
 
 def sector_grains(angle_deg, start_deg, r_in, r_out, height, r_min, r_max, spacing, seed):
@@ -98,11 +105,7 @@ def chain_grains(angle_deg, start_deg, r_out, omega_z, seed, scale=1.0, length=4
 
 def settled_grains(dump_path, omega_z, seed):
     """Grains of the last snapshot of a dump (id x y z ... radius), given a rigid rotation."""
-    lines = open(dump_path).read().split("ITEM: TIMESTEP")[-1].splitlines()
-    head = next(k for k, l in enumerate(lines) if l.startswith("ITEM: ATOMS"))
-    names = lines[head].split()[2:]
-    data = np.array([[float(v) for v in l.split()] for l in lines[head + 1:] if l.strip()])
-    data = data[np.argsort(data[:, names.index("id")])]
+    data, names = last_snapshot(dump_path)
     g = np.column_stack([data[:, names.index(c)] for c in ("x", "y", "z", "radius")])
     rng = np.random.default_rng(seed)
     v = np.zeros((len(g), 3))
@@ -112,14 +115,6 @@ def settled_grains(dump_path, omega_z, seed):
     w[:, 2] = omega_z
     v += rng.normal(0.0, 0.002, size=v.shape)
     return g, v, w
-
-
-def rotate(vec, phi):
-    c, s = math.cos(phi), math.sin(phi)
-    out = vec.copy()
-    out[:, 0] = c * vec[:, 0] - s * vec[:, 1]
-    out[:, 1] = s * vec[:, 0] + c * vec[:, 1]
-    return out
 
 
 def write_data(path, grains, vel, omega, box, density):
@@ -180,10 +175,10 @@ def main():
     ring_g, ring_v, ring_w = [], [], []
     for k in range(a.copies):
         phi = math.radians(k * a.angle)
-        pos = rotate(g[:, :3], phi)
+        pos = rotate_xy(g[:, :3], phi)
         ring_g.append(np.column_stack([pos, g[:, 3]]))
-        ring_v.append(rotate(v, phi))
-        ring_w.append(rotate(w, phi))
+        ring_v.append(rotate_xy(v, phi))
+        ring_w.append(rotate_xy(w, phi))
     R = a.r_out + margin
     write_data(os.path.join(a.out, "ring.data"), np.vstack(ring_g), np.vstack(ring_v), np.vstack(ring_w),
                (-R, R, -R, R, zlo, top), a.density)

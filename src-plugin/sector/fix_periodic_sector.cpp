@@ -115,14 +115,10 @@ void FixPeriodicSector::parse(int narg, char **arg)
             haveInner = true;
             iarg += 2;
         } else if (strcmp(key, "zbalance") == 0 && remaining >= 1) {
-            if (strcmp(arg[iarg + 1], "yes") == 0) zbalance_ = true;
-            else if (strcmp(arg[iarg + 1], "no") == 0) zbalance_ = false;
-            else error->all(FLERR, "fix periodic/sector: zbalance must be yes or no");
+            zbalance_ = yesNo(key, arg[iarg + 1]);
             iarg += 2;
         } else if (strcmp(key, "map_history") == 0 && remaining >= 1) {
-            if (strcmp(arg[iarg + 1], "yes") == 0) mapHistory_ = true;
-            else if (strcmp(arg[iarg + 1], "no") == 0) mapHistory_ = false;
-            else error->all(FLERR, "fix periodic/sector: map_history must be yes or no");
+            mapHistory_ = yesNo(key, arg[iarg + 1]);
             iarg += 2;
         } else {
             char msg[256];
@@ -140,6 +136,16 @@ void FixPeriodicSector::parse(int narg, char **arg)
         error->all(FLERR, msg);
     }
     setGeometry(cx, cy, start, angle, rInner);
+}
+
+bool FixPeriodicSector::yesNo(const char *key, const char *value)
+{
+    if (strcmp(value, "yes") == 0) return true;
+    if (strcmp(value, "no") == 0) return false;
+    char msg[128];
+    snprintf(msg, sizeof(msg), "fix periodic/sector: %s must be yes or no (got '%s')", key, value);
+    error->all(FLERR, msg);
+    return false;
 }
 
 void FixPeriodicSector::setGeometry(double cx, double cy, double start, double angle, double rInner)

@@ -53,6 +53,7 @@ private:
     };
 
     void parse(int narg, char **arg);
+    bool yesNo(const char *key, const char *value);
     void setGeometry(double cx, double cy, double start, double angle, double rInner);
     void checkSetup();
     void collectHistoryLayouts();

@@ -1,0 +1,20 @@
+"""One split-bottom run for the benchmarks: inputs/in.splitbottom through LIGGGHTS (serial or
+under mpirun, by run_cases.run_deck), and the loop times LIGGGHTS prints for each `run`."""
+import os
+import re
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "inputs", "verify"))
+import run_cases  # noqa: E402
+
+INPUTS = os.path.join(ROOT, "inputs")
+DECK = os.path.join(INPUTS, "in.splitbottom")
+LOOP = re.compile(r"Loop time of ([\d.e+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
+
+
+def run(liggghts, work, variables, nprocs=1):
+    """Runs the deck with -var NAME VALUE for each of `variables` (stops with the output's tail
+    if LIGGGHTS fails); returns (output, [(seconds, steps, atoms) of each run command])."""
+    text = run_cases.run_deck(liggghts, DECK, dict({"here": INPUTS}, **variables), work, nprocs=nprocs).stdout
+    return text, [(float(t), int(s), int(n)) for t, _, s, n in LOOP.findall(text)]

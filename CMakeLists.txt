@@ -37,6 +37,7 @@ target_include_directories(wetgran_laws INTERFACE "${CMAKE_SOURCE_DIR}/src-plugi
 
 add_executable(liggghts
     src-plugin/main.cpp
+    src-plugin/register_generic.cpp
     src-plugin/register_models.cpp
     src-plugin/sector/axial_balance.cpp
     src-plugin/sector/comm_sector.cpp

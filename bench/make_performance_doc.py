@@ -27,6 +27,8 @@ STUDIES = [
     ("scene_fidelity", "3c. Scene size against fidelity", "scene_fidelity.csv", None, "scene_fidelity.png"),
     ("postproc_throughput", "4. Post-processing throughput", "postproc_throughput.csv", None,
      "postproc_throughput.png"),
+    ("wall_range_cost", "5. Dry walls and the bond range: neighbour lists and cost", "wall_range_cost.csv", None,
+     "wall_range_cost.png"),
 ]
 
 

@@ -4,7 +4,7 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
-packages=(liggghts libliggghts-dev openmpi-bin libopenmpi-dev cmake g++ make binutils
+packages=(liggghts libliggghts-dev liggghts-doc openmpi-bin libopenmpi-dev cmake g++ make binutils
           libgtest-dev python3-numpy python3-pandas python3-scipy python3-matplotlib python3-pytest)
 missing=()
 for p in "${packages[@]}"; do

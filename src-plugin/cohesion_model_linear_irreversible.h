@@ -47,6 +47,7 @@ public:
         f0_(NULL),
         kc_(NULL),
         bondOffset_(hsetup->add_history_value("linIrrBond", "0")),
+        owner_(hsetup),
         tangentialReduce_(false)
     {}
 
@@ -72,10 +73,10 @@ public:
 
         if (force->cg_active()) error->cg(FLERR, kCaller);
 
-        // f0/k_c does not depend on the radii; what LIGGGHTS follows does, so the smallest decides.
+        // f0/k_c does not depend on the radii; what LIGGGHTS follows does, so the smallest decide.
         double **f0 = f0_, **kc = kc_;
-        wetgran::registerBondRange(modify, neighbor, error, kStyle, "range f0/k_c", maxType,
-                                   registry.min_radius(), [f0, kc](int i, int j, bool) {
+        wetgran::registerBondRange(lmp, owner_, kStyle, "range f0/k_c", maxType,
+                                   [f0, kc](int i, int j, double, double) {
                                        return wetgran::laws::linearIrreversibleRange(f0[i][j], kc[i][j]);
                                    });
     }
@@ -135,6 +136,7 @@ private:
     double **f0_;
     double **kc_;
     const int bondOffset_;
+    IContactHistorySetup *const owner_;  // the pair style or the fix wall/gran of this instance
     bool tangentialReduce_;
 };
 

@@ -50,6 +50,7 @@ public:
         gamma_(0.0),
         // One flag and the three cached constants of wetgran::laws::WillettBridge, in order.
         bridgeOffset_(hsetup->add_history_value("willettBridge", "0")),
+        owner_(hsetup),
         tangentialReduce_(false)
     {
         hsetup->add_history_value("willettFmax", "0");
@@ -86,15 +87,14 @@ public:
 
         if (force->cg_active()) error->cg(FLERR, kCaller);
 
-        // Largest rupture distance at the smallest radius r: two grains (r_eff = r) or one at a
-        // wall (r_eff = 2 r); dry pairs form no bridge.
-        const double rMin = registry.min_radius();
-        wetgran::registerBondRange(modify, neighbor, error, kStyle, "rupture distance", maxType, rMin,
-                                   [this, rMin](int i, int j, bool atWall) {
+        // Rupture distance of each type pair at the smallest radii of its grains (s_crit falls
+        // with r_eff); dry pairs form no bridge.
+        wetgran::registerBondRange(lmp, owner_, kStyle, "rupture distance", maxType,
+                                   [this](int i, int j, double ri, double rj) {
                                        if (vb_[i][j] <= 0.0) return 0.0;
-                                       const double rEff = atWall
-                                           ? wetgran::laws::willettEffectiveRadiusWall(rMin)
-                                           : wetgran::laws::willettEffectiveRadius(rMin, rMin);
+                                       const double rEff = rj == 0.0
+                                           ? wetgran::laws::willettEffectiveRadiusWall(ri)
+                                           : wetgran::laws::willettEffectiveRadius(ri, rj);
                                        return wetgran::laws::willettRuptureDistance(rEff, vb_[i][j], pairTheta(i, j));
                                    });
     }
@@ -170,6 +170,7 @@ private:
     std::vector<double> theta_;  // radians, per type
     double gamma_;
     const int bridgeOffset_;
+    IContactHistorySetup *const owner_;  // the pair style or the fix wall/gran of this instance
     bool tangentialReduce_;
 };
 

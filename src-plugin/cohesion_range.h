@@ -3,19 +3,29 @@
 //
 // LIGGGHTS calls surfacesClose() only while the gap is below (contactDistanceFactor - 1) times
 // r_i + r_j (pairs) or r_i (walls, see fix_wall_gran.cpp). A bond that reaches beyond would be
-// dropped silently, so each model registers the factor its largest range needs at the
-// smallest radius of the run, and refuses, with an error, a bond that would not fit.
+// dropped silently, so each instance of a model registers the factor its own bonds need, and
+// refuses, with an error, a bond that would not fit:
+//  - the instance of the pair style: every pair of grain types, at the smallest radius of each;
+//  - the instance of a fix wall/gran: every grain type against the atom types of that wall's
+//    own meshes or primitive (a wall whose model lacks the style has no instance, so it adds
+//    nothing).
+// Atom types are not split into "grain" and "wall" types: a type is a grain type when grains of
+// it exist or will be inserted (LIGGGHTS' tutorials give grains and walls the same type 1).
 #ifndef WETGRAN_COHESION_RANGE_H
 #define WETGRAN_COHESION_RANGE_H
 
+#include "atom.h"
+#include "comm.h"
+#include "contact_interface.h"
 #include "fix_mesh_surface.h"
 #include "fix_wall_gran.h"
 #include "modify.h"
 #include "neighbor.h"
 #include "error.h"
+#include <mpi.h>
 #include <cstdio>
 #include <algorithm>
-#include <cstring>
+#include <limits>
 #include <vector>
 
 namespace wetgran {
@@ -24,36 +34,43 @@ namespace wetgran {
 // first exceeds the range (the same 10% LIGGGHTS' capillary models add).
 static const double kRangeReserve = 1.1;
 
-// Atom types that walls use in this run: the `type` of each fix mesh/surface* and of each
-// primitive fix wall/gran. Index 0 unused; all false when there is no wall.
-struct WallTypes {
-    std::vector<bool> any;        // mesh or primitive
-    std::vector<bool> primitive;  // primitive walls whose contact model has cohesion `style`
-};
-
-inline WallTypes wallTypes(LAMMPS_NS::Modify *modify, int maxType, const char *style)
+// Smallest radius per atom type (index 0 unused) among the grains present on any rank and those
+// that fixes will insert (fix insert/* through its particle distribution), as LIGGGHTS'
+// Properties::min_radius() does for all types at once. Infinity: no grain of that type.
+inline std::vector<double> grainRadiusPerType(LAMMPS_NS::LAMMPS *lmp, int maxType)
 {
-    WallTypes walls;
-    walls.any.assign(maxType + 1, false);
-    walls.primitive.assign(maxType + 1, false);
-    for (int i = 0; i < modify->nfix; ++i) {
-        LAMMPS_NS::Fix *fix = modify->fix[i];
-        int type = 0;
-        bool primitive = false;
-        if (std::strncmp(fix->style, "mesh/surface", 12) == 0) {
-            type = static_cast<LAMMPS_NS::FixMeshSurface *>(fix)->atomTypeWall();
-        } else if (std::strncmp(fix->style, "wall/gran", 9) == 0 &&
-                   !static_cast<LAMMPS_NS::FixWallGran *>(fix)->is_mesh_wall()) {
-            LAMMPS_NS::FixWallGran *wall = static_cast<LAMMPS_NS::FixWallGran *>(fix);
-            type = wall->atom_type_wall();
-            // A dry primitive wall next to a cohesive pair style forms no bonds to check.
-            primitive = wall->contact_match("cohesion", style);
-        }
-        if (type < 1 || type > maxType) continue;
-        walls.any[type] = true;
-        if (primitive) walls.primitive[type] = true;
+    const double none = std::numeric_limits<double>::infinity();
+    std::vector<double> local(maxType + 1, none), global(maxType + 1, none);
+    LAMMPS_NS::Atom *atom = lmp->atom;
+    for (int i = 0; i < atom->nlocal; ++i) {
+        const int t = atom->type[i];
+        if (t >= 1 && t <= maxType && atom->radius[i] > 0.0) local[t] = std::min(local[t], atom->radius[i]);
     }
-    return walls;
+    LAMMPS_NS::Modify *modify = lmp->modify;
+    for (int f = 0; f < modify->nfix; ++f) {
+        LAMMPS_NS::Fix *fix = modify->fix[f];
+        if (!fix->use_rad_for_cut_neigh_and_ghost()) continue;
+        for (int t = 1; t <= maxType; ++t) {
+            // A distribution without templates of type t answers 1000 m: harmless, such a
+            // "radius" needs no range.
+            const double r = fix->min_rad(t);
+            if (r > 0.0) local[t] = std::min(local[t], r);
+        }
+    }
+    MPI_Allreduce(local.data(), global.data(), maxType + 1, MPI_DOUBLE, MPI_MIN, lmp->world);
+    return global;
+}
+
+// The atom types of one wall: its primitive's type, or the types of the meshes it uses.
+inline std::vector<int> wallAtomTypes(const LAMMPS_NS::FixWallGran *wall)
+{
+    std::vector<int> types;
+    if (!wall->is_mesh_wall()) {
+        types.push_back(wall->atom_type_wall());
+        return types;
+    }
+    for (int m = 0; m < wall->n_meshes(); ++m) types.push_back(wall->mesh_list()[m]->atomTypeWall());
+    return types;
 }
 
 // LIGGGHTS lists a particle for a primitive wall only while its gap is below the neighbour skin
@@ -61,15 +78,16 @@ inline WallTypes wallTypes(LAMMPS_NS::Modify *modify, int maxType, const char *s
 // dropped silently, so the run stops before it starts.
 inline void checkPrimitiveWallRange(LAMMPS_NS::Neighbor *neighbor, LAMMPS_NS::Error *error,
                                     const char *style, const char *rangeName, double range,
-                                    int wallType)
+                                    const char *wallId, int wallType)
 {
     if (kRangeReserve * range < neighbor->skin) return;
     char msg[512];
     std::snprintf(msg, sizeof(msg),
-                  "cohesion %s: bonds to the primitive wall of type %d reach %s %g m, but "
+                  "cohesion %s: bonds to the primitive wall of fix %s (atom type %d) reach %s %g m, but "
                   "LIGGGHTS keeps particles in a primitive wall's list only within the neighbor "
                   "skin (%g m). Use 'neighbor %g bin' or larger, or a mesh wall",
-                  style, wallType, rangeName, range, neighbor->skin, kRangeReserve * range * 1.01);
+                  style, wallId, wallType, rangeName, range, neighbor->skin,
+                  kRangeReserve * range * 1.01);
     error->all(FLERR, msg);
 }
 
@@ -80,26 +98,62 @@ inline double contactDistanceFactorFor(double range, double radsum)
     return 1.0 + kRangeReserve * range / radsum;
 }
 
-// Registers the contact distance factor that the bonds of a style need, and refuses primitive
-// walls that could not follow them. rangeAt(i, j, atWall) is the bond range of type pair (i, j)
-// between grains of the smallest radius, or against a wall (atWall); <= 0 means no bond.
+// Registers the contact distance factor that the bonds of one instance of a style need, and
+// refuses primitive walls that could not follow them. `owner` is the IContactHistorySetup the
+// instance was built with: the pair style, or its fix wall/gran (LIGGGHTS' Walls::Granular
+// hands its FixWallGran to the contact model). rangeAt(i, j, ri, rj) is the
+// bond range of type pair (i, j) between grains of radii ri and rj, or against a wall (rj = 0);
+// <= 0 means no bond.
 template <typename RangeAt>
-void registerBondRange(LAMMPS_NS::Modify *modify, LAMMPS_NS::Neighbor *neighbor,
-                       LAMMPS_NS::Error *error, const char *style, const char *rangeName,
-                       int maxType, double minRadius, RangeAt rangeAt)
+void registerBondRange(LAMMPS_NS::LAMMPS *lmp, LIGGGHTS::IContactHistorySetup *owner,
+                       const char *style, const char *rangeName, int maxType, RangeAt rangeAt)
 {
-    const WallTypes walls = wallTypes(modify, maxType, style);
-    double factor = 1.0;
-    for (int i = 1; i <= maxType; ++i)
-        for (int j = 1; j <= maxType; ++j) {
-            if (walls.any[i] && walls.any[j]) continue;
-            const bool atWall = walls.any[i] || walls.any[j];
-            const double range = rangeAt(i, j, atWall);
-            if (range <= 0.0) continue;
-            factor = std::max(factor, contactDistanceFactorFor(range, atWall ? minRadius : 2.0 * minRadius));
-            if (walls.primitive[j]) checkPrimitiveWallRange(neighbor, error, style, rangeName, range, j);
+    const std::vector<double> radius = grainRadiusPerType(lmp, maxType);
+    const double none = std::numeric_limits<double>::infinity();
+    LAMMPS_NS::FixWallGran *wall = dynamic_cast<LAMMPS_NS::FixWallGran *>(owner);
+    // The largest factor and what sets it: type pair, radius sum, range.
+    double factor = 1.0, radsum = 0.0, range = 0.0;
+    int typeI = 0, typeJ = 0;
+    auto consider = [&](int i, int j, double rs, double r) {
+        if (r <= 0.0 || contactDistanceFactorFor(r, rs) <= factor) return;
+        factor = contactDistanceFactorFor(r, rs);
+        typeI = i, typeJ = j, radsum = rs, range = r;
+    };
+    if (!wall) {
+        for (int i = 1; i <= maxType; ++i)
+            for (int j = i; j <= maxType; ++j)
+                if (radius[i] != none && radius[j] != none)
+                    consider(i, j, radius[i] + radius[j],
+                             std::max(rangeAt(i, j, radius[i], radius[j]), rangeAt(j, i, radius[j], radius[i])));
+    } else {
+        for (int w : wallAtomTypes(wall)) {
+            if (w < 1 || w > maxType) continue;
+            for (int i = 1; i <= maxType; ++i) {
+                if (radius[i] == none) continue;
+                const double r = rangeAt(i, w, radius[i], 0.0);
+                consider(i, w, radius[i], r);
+                if (r > 0.0 && !wall->is_mesh_wall())
+                    checkPrimitiveWallRange(lmp->neighbor, lmp->error, style, rangeName, r, wall->id, w);
+            }
         }
-    neighbor->register_contact_dist_factor(factor);
+    }
+    // Say so when this instance widens the neighbour lists (it costs time in every pair loop).
+    if (factor > lmp->neighbor->contactDistanceFactor && lmp->comm->me == 0) {
+        char msg[512];
+        if (wall)
+            std::snprintf(msg, sizeof(msg),
+                          "cohesion %s (fix %s): contact distance factor %.6g for %s %g m between a "
+                          "grain of type %d, radius %g m, and the wall of type %d\n",
+                          style, wall->id, factor, rangeName, range, typeI, radsum, typeJ);
+        else
+            std::snprintf(msg, sizeof(msg),
+                          "cohesion %s (pair style): contact distance factor %.6g for %s %g m between "
+                          "grains of types %d and %d, radius sum %g m\n",
+                          style, factor, rangeName, range, typeI, typeJ, radsum);
+        if (lmp->screen) std::fputs(msg, lmp->screen);
+        if (lmp->logfile) std::fputs(msg, lmp->logfile);
+    }
+    lmp->neighbor->register_contact_dist_factor(factor);
 }
 
 // Stops the run when a new bond of range `range` cannot be followed by LIGGGHTS' neighbour
@@ -115,8 +169,8 @@ inline void checkBondRange(LAMMPS_NS::Neighbor *neighbor, LAMMPS_NS::Error *erro
     std::snprintf(msg, sizeof(msg),
                   "cohesion %s: a new bond has %s %g m but LIGGGHTS only follows gaps up to %g m "
                   "for radii %g m and %g m (contact distance factor %g, registered at init from "
-                  "the smallest radius then known). Set 'neigh_modify contact_distance_factor %g' "
-                  "or larger, or make the smallest particles known before the run",
+                  "the grains then present or to be inserted). Set 'neigh_modify "
+                  "contact_distance_factor %g' or larger, or make the smallest particles known before the run",
                   style, rangeName, range, reach, radi, isWall ? 0.0 : radj,
                   neighbor->contactDistanceFactor, contactDistanceFactorFor(range, radsum));
     error->one(FLERR, msg);

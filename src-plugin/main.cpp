@@ -1,5 +1,6 @@
 // The plugin-enabled `liggghts`: the stock LIGGGHTS driver (same command line, same output),
-// linked with this package's models, which register themselves during static initialization.
+// linked with this package's models, which register themselves during static initialization,
+// and with LIGGGHTS' generic contact model rebuilt to know them (installed once LAMMPS exists).
 //
 // One difference on purpose: stdout is line-buffered. The stock binary's stdout is fully
 // buffered when piped or redirected, and Error::one() calls MPI_Abort, which kills the process
@@ -11,6 +12,7 @@
 #include "lammps.h"
 #include "input.h"
 #include "signal_handling.h"
+#include "register_generic.h"
 #include "sector/install_sector.h"
 
 int main(int argc, char **argv)
@@ -30,6 +32,7 @@ int main(int argc, char **argv)
 
     MPI_Init(&argc, &argv);
     LAMMPS_NS::LAMMPS *lammps = new LAMMPS_NS::LAMMPS(argc, argv, MPI_COMM_WORLD);
+    Wetgran::installGenericContactModel();
     Wetgran::installSector(lammps);
     lammps->input->file();
     delete lammps;

@@ -28,13 +28,17 @@ WILLETT = {"cohesion": "willett", "Vb": 42e-12, "gamma": 0.020, "theta": 20.0}
 DECK_DEFAULTS = {"kn": 100.0, "r1": 1.0e-3, "r2": 1.0e-3, "dt": 1.0e-6}
 # Atom style, units and communication of every granular deck here (shared with the tests).
 GRANULAR_SETUP = os.path.join(ROOT, "inputs", "splitbottom", "setup.in")
-DECK_VARS = ("cohesion", "target", "r1", "r2", "kn", "dt", "f0", "kc", "Vb", "gamma", "theta")
+DECK_VARS = ("cohesion", "target", "r1", "r2", "kn", "dt", "f0", "kc", "Vb", "gamma", "theta",
+             "wall_type", "rolling")
 
 
 def case(model, target, **overrides):
     c = dict(DECK_DEFAULTS, target=target, **model)
     c.update(overrides)
     c["name"] = "{}-{}-r{:g}-{:g}".format(c["cohesion"], target, c["r1"] * 1e3, c["r2"] * 1e3)
+    for key in ("wall_type", "rolling"):
+        if key in overrides:
+            c["name"] += "-{}{}".format(key, overrides[key])
     return c
 
 

@@ -68,7 +68,7 @@ def test_primitive_wall_beyond_skin(liggghts, tmp_path, model):
     target = here / "target_plane.in"
     target.write_text(target.read_text().replace("neighbor      $(1.2*v_range+1e-4) bin", "neighbor 1e-6 bin"))
     output = _run_failing(liggghts, run_cases.case(model, "plane"), str(tmp_path), here=str(here))
-    assert "bonds to the primitive wall of type 2 reach" in output
+    assert "bonds to the primitive wall of fix wall (atom type 2) reach" in output
     assert "within the neighbor skin (1e-06 m)" in output
 
 

@@ -1,6 +1,8 @@
 """Force-separation curves through LIGGGHTS against the closed forms (WCPT7 2014, eqs. 5-10):
 two particles of equal and unequal radii, a primitive plane wall and an STL mesh wall, each
-driven through approach, press, retract past rupture, approach again, press, retract."""
+driven through approach, press, retract past rupture, approach again, press, retract. Also with
+the walls of the grains' own atom type (as in LIGGGHTS' tutorials), and through LIGGGHTS'
+generic contact model (a rolling friction model without an optimized variant)."""
 import numpy as np
 import pytest
 
@@ -8,12 +10,17 @@ import run_cases
 from postproc import force_curve
 
 CASES = run_cases.curve_cases()
+ONE_TYPE = [run_cases.case(m, t, wall_type=1) for m in (run_cases.LINEAR_IRREVERSIBLE, run_cases.WILLETT)
+            for t in ("plane", "mesh")]
+GENERIC = [run_cases.case(m, t, rolling="cdt") for m in (run_cases.LINEAR_IRREVERSIBLE, run_cases.WILLETT)
+           for t in ("pair", "mesh")]
 
 
-@pytest.mark.parametrize("case", CASES, ids=[c["name"] for c in CASES])
+@pytest.mark.parametrize("case", CASES + ONE_TYPE + GENERIC, ids=[c["name"] for c in CASES + ONE_TYPE + GENERIC])
 def test_curve_matches_closed_form(liggghts, tmp_path, case):
     path, output = run_cases.run_force_curve(liggghts, case, str(tmp_path))
-    assert "not located in any whitelist" not in output, "an unoptimized variant ran"
+    generic = case.get("rolling", "off") != "off"
+    assert ("not located in any whitelist" in output) == generic, "optimized and generic variants mixed up"
     table = force_curve.compare(force_curve.load_curve(path), case)
 
     smooth = table[table["smooth"]]

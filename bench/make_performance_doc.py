@@ -17,7 +17,7 @@ NOTES = os.path.join(ROOT, "bench", "notes")
 # (study, title, csv, columns shown (None: all), figure)
 STUDIES = [
     ("timestep_study", "1. Time step: accuracy and stability of each contact law", "timestep_study.csv",
-     ["model", "target", "steps_per_tc", "restitution_error", "work_error", "peak_overlap_error", "failed",
+     ["model", "target", "steps_per_tc", "restitution_error", "work_error", "bond_work_error", "peak_overlap_error", "failed",
       "dt_over_hertz"], "timestep_study.png"),
     ("model_cost", "2. Cost of each model in the same packing", "model_cost.csv", None, "model_cost.png"),
     ("sector_cost", "3a. Periodic sectors against the full ring (cost and observables)", "sector_cost.csv",
@@ -29,6 +29,7 @@ STUDIES = [
      "postproc_throughput.png"),
     ("wall_range_cost", "5. Dry walls and the bond range: neighbour lists and cost", "wall_range_cost.csv", None,
      "wall_range_cost.png"),
+    ("event_correction_cost", "6. What the event correction costs", "event_correction_cost.csv", None, None),
 ]
 
 

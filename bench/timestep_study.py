@@ -8,7 +8,11 @@ primitive plane, from dt = t_c/200 up to and past the point where velocity Verle
 - the restitution coefficient (dry linear contact with the demo's damping, and Hertz), against
   exp(-beta pi / omega_d) resp. the e that LIGGGHTS' Hertz damping is built to give;
 - the adhesive work of one rupture (linear/irreversible and Willett at 4.2, 42 and 130 nl,
-  undamped), energy lost against the closed form (postproc/cohesion_laws.py);
+  undamped), with the styles' event correction on (default) and off, against the closed form
+  (postproc/cohesion_laws.py), measured two ways: the kinetic energy lost (which also holds
+  the normal spring's own error at its kink at contact, the same as dry), and the bond's work,
+  the cohesive force (total minus k_n delta) times the leapfrog displacement of each step,
+  summed: the energy the bond takes from the motion in the discrete dynamics;
 - the peak overlap, against the closed form (linear: damped oscillator, resp.
   (F + sqrt(F^2 + k m v^2)) / k with the constant attraction F of a touching bond);
 
@@ -42,14 +46,18 @@ GAMMA_DEMO = 2e-3            # kg/s, the split-bottom decks' normal damping
 E_HERTZ, NU, E_REST = 5e6, 0.3, 0.9
 F0, KC = 0.0013, 50.0        # linear/irreversible (paper)
 GAMMA_ST, THETA = 0.020, 20.0
-MODELS = [
-    ("dry", {"cohesion": "none", "gamma_n": GAMMA_DEMO}),
-    ("hertz", {"cohesion": "none", "normal": "hertz", "E": E_HERTZ, "e": E_REST}),
+COHESIVE = [
     ("linear_irreversible", {"cohesion": "linear_irreversible"}),
     ("willett 4.2 nl", {"cohesion": "willett", "Vb": 4.2e-12}),
     ("willett 42 nl", {"cohesion": "willett", "Vb": 42e-12}),
     ("willett 130 nl", {"cohesion": "willett", "Vb": 130e-12}),
 ]
+MODELS = [
+    ("dry", {"cohesion": "none", "gamma_n": GAMMA_DEMO}),
+    ("hertz", {"cohesion": "none", "normal": "hertz", "E": E_HERTZ, "e": E_REST}),
+] + [(name, dict(p, event_correction=1)) for name, p in COHESIVE] + [
+    (name + " (no correction)", dict(p, event_correction=0)) for name, p in COHESIVE]
+GAP0 = 5e-6  # m, the impact decks' initial gap (inputs/verify/impact_target_*.in)
 DIVISIONS = [200, 100, 50, 25, 12, 8, 5, 3, 2, 1.7, 1.5, 1.3]
 
 
@@ -100,8 +108,21 @@ def bond_range(params, target):
     return cohesion_laws.willett_rupture_distance(r_eff, params["Vb"], THETA)
 
 
+def bond_work(trace):
+    """Energy the bond takes from the motion in LIGGGHTS' leapfrog: the cohesive part of the
+    force on the moving grain along the gap (total minus the undamped spring k_n delta) times
+    the half-difference of the gaps around each step, which is what each kick does to the
+    kinetic energy; the initial gap stands before the first printed step."""
+    gap = np.r_[GAP0, trace[:, 1]]
+    cohesive = np.r_[0.0, trace[:, 3]] - KN * np.maximum(-gap, 0.0)
+    step = np.zeros_like(gap)
+    step[1:-1] = 0.5 * (gap[2:] - gap[:-2])
+    return -float(np.sum(cohesive * step))
+
+
 def run(liggghts, model, params, target, dt, work):
-    out = os.path.join(work, "{}-{}-{:.4g}.txt".format(model.replace(" ", "_"), target, dt))
+    out = os.path.join(work, "{}-{}-{:.4g}.txt".format(model.replace(" ", "_").replace("(", "").replace(")", ""),
+                                                       target, dt))
     t_c = contact_time(model, target)
     # Approach 5 um, the contact, then past the largest bond range (130 nl Willett: ~0.7 mm).
     t_end = 2e-5 / SPEED + 3.0 * t_c + 2.0 * 1.0e-3 / SPEED
@@ -116,7 +137,8 @@ def run(liggghts, model, params, target, dt, work):
 def analyse(model, params, target, dt, trace, output):
     t_c = contact_time(model, target)
     e_exp, w_exp, peak_exp = expected(model, params, target)
-    row = {"model": model, "target": target, "dt": dt, "steps_per_tc": t_c / dt, "omega_dt": math.pi * dt / t_c}
+    row = {"model": model, "target": target, "dt": dt, "steps_per_tc": t_c / dt, "omega_dt": math.pi * dt / t_c,
+           "event_correction": params.get("event_correction")}
     if trace is None or not np.all(np.isfinite(trace)):
         row["failed"] = "run stopped or not finite"
         return row
@@ -135,6 +157,7 @@ def analyse(model, params, target, dt, trace, output):
     if w_exp is not None:
         lost = 0.5 * m * (SPEED ** 2 - v_after ** 2)
         row["work_error"] = abs(lost - w_exp) / w_exp
+        row["bond_work_error"] = abs(bond_work(trace) - w_exp) / w_exp
         row["steps_per_bond_range"] = bond_range(params, target) / (SPEED * dt)
         row["bond_left"] = bool(gap[-1] < 1.0e-3)
     if peak_exp is not None:
@@ -172,48 +195,41 @@ def main(argv=None):
     table.to_csv(os.path.join(args.out, "timestep_study.csv"), index=False)
     plot(table, os.path.join(args.out, "timestep_study.png"))
     benchmeta.write_meta(args.out, "timestep_study", started)
-    cols = [c for c in ("model", "target", "steps_per_tc", "restitution_error", "work_error", "peak_overlap_error",
-                        "failed", "dt_over_hertz") if c in table]
+    cols = [c for c in ("model", "target", "steps_per_tc", "restitution_error", "work_error", "bond_work_error",
+                        "peak_overlap_error", "failed", "dt_over_hertz") if c in table]
     print(table[cols].to_string(index=False))
 
 
 def plot(table, path):
-    metrics = [("restitution_error", "restitution coefficient"), ("work_error", "adhesive work of one rupture"),
-               ("peak_overlap_error", "peak overlap")]
+    metrics = [("restitution_error", "restitution coefficient"),
+               ("work_error", "adhesive work: kinetic energy lost"),
+               ("peak_overlap_error", "peak overlap"),
+               ("bond_work_error", "adhesive work: the bond's work along the trajectory")]
     fig, axes = plt.subplots(2, 2, figsize=(14, 10))
-    axes = axes.ravel()
-    for ax, (col, title) in zip(axes[:3], metrics):
+    for ax, (col, title) in zip(axes.ravel(), metrics):
         for (model, target), g in table.groupby(["model", "target"], sort=False):
             if col not in g or g[col].isna().all():
                 continue
             ok = g[g.get("failed").isna()] if "failed" in g else g
-            style = "-" if target == "pair" else "--"
-            line, = ax.loglog(ok["steps_per_tc"], ok[col].clip(lower=1e-12), style + "o", ms=3,
+            uncorrected = "no correction" in model
+            style = ("-" if target == "pair" else "--")
+            line, = ax.loglog(ok["steps_per_tc"], ok[col].clip(lower=1e-12), style + ("x" if uncorrected else "o"),
+                              ms=3, lw=0.8 if uncorrected else 1.5, alpha=0.6 if uncorrected else 1.0,
                               label="{} ({})".format(model, target))
             bad = g[g["failed"].notna()] if "failed" in g else g.iloc[0:0]
             if len(bad):
                 ax.loglog(bad["steps_per_tc"], np.ones(len(bad)), "x", color=line.get_color(), ms=8)
         ax.axvline(math.pi / 2, color="grey", lw=0.8, ls=":")
         ax.text(math.pi / 2 * 1.05, 2e-6, "omega dt = 2", rotation=90, color="grey", fontsize=8)
+        if col in ("work_error", "bond_work_error"):
+            ax.axvline(50, color="grey", lw=0.8, ls="-.")
+            ax.axhline(1e-3, color="grey", lw=0.8, ls="-.")
+            ax.text(52, 1.2e-3, "t_c/50, 0.1%", color="grey", fontsize=8)
         ax.set_xlabel("cost: steps per contact time t_c / dt")
         ax.set_ylabel("relative error")
-        ax.set_title(title + " (x: failed)")
+        ax.set_title(title + " (o: event correction on, x: off; large x at 1: failed)", fontsize=9)
         ax.grid(True, which="both", alpha=0.3)
-    for ax in axes[:3]:
-        ax.legend(fontsize=7)
-    # The adhesive work is decided where the bond starts and ends: its error collapses when the
-    # step is measured against the time to cross the bond's range, not the contact time.
-    ax = axes[3]
-    adhesive = table[table["work_error"].notna()] if "work_error" in table else table.iloc[0:0]
-    for (model, target), g in adhesive.groupby(["model", "target"], sort=False):
-        ok = g[g["failed"].isna()] if "failed" in g else g
-        ax.loglog(ok["steps_per_bond_range"], ok["work_error"].clip(lower=1e-12), ("-" if target == "pair" else "--") + "o",
-                  ms=3, label="{} ({})".format(model, target))
-    ax.set_xlabel("steps per bond range: range / (v dt)")
-    ax.set_ylabel("relative error of the adhesive work")
-    ax.set_title("adhesive work against the step across the bond range")
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=7)
+        ax.legend(fontsize=6, ncol=2)
     fig.suptitle("Time step against accuracy, free normal impact at {} m/s, r = {} mm (LIGGGHTS runs)".format(SPEED, R * 1e3))
     fig.tight_layout()
     fig.savefig(path, dpi=110)

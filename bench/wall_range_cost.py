@@ -50,6 +50,15 @@ def run(liggghts, work, variables):
             "neighbours_per_grain": neighbours, "registered_factor": float(registered[0]) if registered else None}
 
 
+def packing(liggghts, work):
+    """The settled box (filled once, then reused): the path of its data file."""
+    path = os.path.join(work, "packing.data")
+    if not os.path.exists(path):
+        print("filling the box (about a minute) ->", path, flush=True)
+        run(liggghts, work, {"fill": 1, "packing": path})
+    return path
+
+
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--liggghts", default=os.path.join(ROOT, "build", "liggghts"))
@@ -59,17 +68,14 @@ def main(argv=None):
     args = p.parse_args(argv)
     started = time.time()
     work = os.path.join(ROOT, "runs", "bench_wall_range")
-    packing = os.path.join(work, "packing.data")
-    if not os.path.exists(packing):
-        print("filling the box (about a minute) ->", packing, flush=True)
-        run(args.liggghts, work, {"fill": 1, "packing": packing})
+    packing_path = packing(args.liggghts, work)
     pair, wall = factors()
     configs = [("dry", {"wet": 0}, None), ("willett 42 nl, factor now (pairs)", {"wet": 1}, pair),
                ("willett 42 nl, factor before (walls)", {"wet": 1, "cdf": wall}, wall)]
     rows = []
     for k in range(args.rounds):
         for name, variables, factor in configs:
-            row = run(args.liggghts, work, dict(variables, fill=0, packing=packing, steps=args.steps))
+            row = run(args.liggghts, work, dict(variables, fill=0, packing=packing_path, steps=args.steps))
             rows.append(dict(row, config=name, round=k, expected_factor=factor))
             print("round {} {:38s} {:6.2f} s  {:5.2f} neighbours/grain".format(
                 k, name, row["seconds"], row["neighbours_per_grain"]), flush=True)
@@ -96,6 +102,7 @@ def main(argv=None):
     ax.set_xticklabels(best["config"], fontsize=8)
     ax.axhline(1.0, color="k", lw=0.5)
     ax.set_ylabel("time per step / dry (median of rounds)")
+    ax.set_ylim(0, 1.25 * best["ratio_median"].max())
     ax.set_title("Dry primitive walls: contact distance from the pairs only ({} grains, {} steps, {} rounds)".format(
         int(best["grains"].iloc[0]), args.steps, args.rounds), fontsize=9)
     fig.tight_layout()

@@ -34,27 +34,33 @@ def law_for(case):
 
 
 # Samples this close to a jump of the law (contact, rupture) are not "smooth": the branch there
-# depends on the last bits of the positions, which the printed curve does not carry.
+# depends on the last bits of the positions, which the printed curve does not carry; nor is the
+# sample after one, whose event correction depends on which side its predecessor was.
 JUMP_TOLERANCE = 1e-12  # m; the decks move 5e-8 m per step
 
 
-def compare(frame, case):
-    """Measured and expected force on the mover, sample by sample.
+def compare(frame, case, event_correction=True):
+    """Measured and expected force on the mover, sample by sample (with the styles'
+    event_correction setting of the run: on by default).
 
     rel_err is |measured - expected| relative to the size of the forces summed (elastic plus
     cohesive), so that samples where the two nearly cancel are judged by the precision of
     their terms; where both are zero it is 0 when LIGGGHTS prints exactly zero, else 1.
+    event marks the samples whose branch of the law changed (their force is the event
+    correction's, which depends on the previous gap: judged within the printed digits).
     """
     delta = overlap(frame, case["target"], case["r2"], case["r1"])
-    expected, cohesive, bonded, to_jump = cohesion_laws.expected_force(
-        delta, case["kn"], law_for(case), wall=case["target"] != "pair")
+    expected, cohesive, bonded, to_jump, event = cohesion_laws.expected_force(
+        delta, case["kn"], law_for(case), wall=case["target"] != "pair", event_correction=event_correction)
     measured = frame["fz_mover"].to_numpy()
     scale = case["kn"] * np.maximum(delta, 0.0) + np.abs(cohesive)
     error = np.abs(measured - expected)
     rel = np.where(scale > 0.0, error / np.where(scale > 0.0, scale, 1.0), (error > 0.0).astype(float))
+    near = to_jump <= JUMP_TOLERANCE
+    near[1:] |= near[:-1].copy()
     return pd.DataFrame({"step": frame["step"], "delta": delta, "measured": measured,
-                         "expected": expected, "bonded": bonded, "rel_err": rel,
-                         "smooth": to_jump > JUMP_TOLERANCE})
+                         "expected": expected, "bonded": bonded, "rel_err": rel, "smooth": ~near,
+                         "event": event})
 
 
 def plot_curve(ax, table, title):

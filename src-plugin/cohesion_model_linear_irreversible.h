@@ -18,9 +18,11 @@ COHESION_MODEL(COHESION_LINEAR_IRREVERSIBLE,linear/irreversible,41)
 #include "cohesion_model_base.h"
 #include "global_properties.h"
 #include "laws/linear_irreversible.h"
+#include "event_timing.h"
 #include "cohesion_range.h"
 #include "property_checks.h"
 #include "normal_force.h"
+#include "update.h"
 #include <cmath>
 
 namespace wetgran {
@@ -48,12 +50,14 @@ public:
         kc_(NULL),
         bondOffset_(hsetup->add_history_value("linIrrBond", "0")),
         owner_(hsetup),
-        tangentialReduce_(false)
+        tangentialReduce_(false),
+        eventCorrection_(true)
     {}
 
     void registerSettings(Settings &settings)
     {
         settings.registerOnOff("tangential_reduce", tangentialReduce_, false);
+        settings.registerOnOff("event_correction", eventCorrection_, true);
     }
 
     inline void postSettings(IContactHistorySetup *, ContactModelBase *) {}
@@ -75,32 +79,45 @@ public:
 
         // f0/k_c does not depend on the radii; what LIGGGHTS follows does, so the smallest decide.
         double **f0 = f0_, **kc = kc_;
-        wetgran::registerBondRange(lmp, owner_, kStyle, "range f0/k_c", maxType,
+        wetgran::registerBondRange(lmp, owner_, kStyle, "range f0/k_c", wetgran::kLinearIrreversibleReserve, maxType,
                                    [f0, kc](int i, int j, double, double) {
                                        return wetgran::laws::linearIrreversibleRange(f0[i][j], kc[i][j]);
                                    });
     }
 
-    // In contact: bond (if new) and add -f0 along the normal.
+    // In contact: bond (if new) and add -f0 along the normal. With the event correction
+    // (laws/event_correction.h) the step in which the pair touches applies the impulse of the
+    // law's change of branch at the interpolated time of contact: from none to -f0 for a new
+    // bond, from the gap branch back to -f0 for a bonded pair.
     void surfacesIntersect(SurfacesIntersectData &sidata, ForceData &i_forces, ForceData &j_forces)
     {
         const int itype = sidata.itype, jtype = sidata.jtype;
-        const double f0 = f0_[itype][jtype];
+        const double f0 = f0_[itype][jtype], kc = kc_[itype][jtype];
         double *const bond = &sidata.contact_history[bondOffset_];
-        if (bond[0] == 0.0) {
-            wetgran::checkBondRange(neighbor, error, kStyle, "range f0/k_c",
-                                    wetgran::laws::linearIrreversibleRange(f0, kc_[itype][jtype]),
-                                    sidata.radi, sidata.radj, sidata.is_wall);
+        double fn = -f0;
+        const bool formed = bond[0] == 0.0;
+        if (formed) {
+            wetgran::checkBondRange(neighbor, error, kStyle, "range f0/k_c", wetgran::laws::linearIrreversibleRange(f0, kc),
+                                    wetgran::kLinearIrreversibleReserve, sidata.radi, sidata.radj, sidata.is_wall);
             bond[0] = 1.0;
+        }
+        if (eventCorrection_) {
+            using namespace wetgran::laws;
+            const double gap = sidata.r - sidata.radsum;
+            const LinearIrreversibleTouching touching = {f0};
+            const LinearIrreversibleOnGap onGap = {f0, kc};
+            fn = formed ? wetgran::lawOverStepInContact(sidata, gap, update->dt, NoBond(), touching)
+                        : wetgran::lawOverStepInContact(sidata, gap, update->dt, onGap, touching);
         }
         if (sidata.contact_flags) *sidata.contact_flags |= CONTACT_COHESION_MODEL;
 
-        const double fn = -f0;
         if (tangentialReduce_) sidata.Fn += fn;
         wetgran::addNormalForce(fn, sidata.en, sidata.is_wall, sidata.area_ratio, i_forces, j_forces);
     }
 
     // Not touching: while bonded, -f0 - k_c*delta on the gap branch; past -f0/k_c the bond breaks.
+    // With the event correction, the step that leaves contact or passes the range applies the
+    // impulse of the change of branch (a kink of the law) at the interpolated time.
     void surfacesClose(SurfacesCloseData &scdata, ForceData &i_forces, ForceData &j_forces)
     {
         double *const bond = &scdata.contact_history[bondOffset_];
@@ -109,16 +126,23 @@ public:
             return;
         }
         const int itype = scdata.itype, jtype = scdata.jtype;
+        const double f0 = f0_[itype][jtype], kc = kc_[itype][jtype];
         const double r = std::sqrt(scdata.rsq);
-        const double delta = scdata.radsum - r;
-        const double fn = wetgran::laws::linearIrreversibleForce(delta, f0_[itype][jtype],
-                                                                 kc_[itype][jtype]);
+        const double gap = r - scdata.radsum;
+        double fn = wetgran::laws::linearIrreversibleForce(-gap, f0, kc);
+        using namespace wetgran::laws;
+        const LinearIrreversibleTouching touching = {f0};
+        const LinearIrreversibleOnGap onGap = {f0, kc};
         if (fn == 0.0) {
             bond[0] = 0.0;
             if (scdata.contact_flags) *scdata.contact_flags &= ~CONTACT_COHESION_MODEL;
-            return;
+            if (!eventCorrection_) return;
+            fn = wetgran::lawOverStep(scdata, gap, linearIrreversibleRange(f0, kc), update->dt, onGap, NoBond());
+            if (fn == 0.0) return;
+        } else {
+            if (scdata.contact_flags) *scdata.contact_flags |= CONTACT_COHESION_MODEL;
+            if (eventCorrection_) fn = wetgran::lawOverStep(scdata, gap, 0.0, update->dt, touching, onGap);
         }
-        if (scdata.contact_flags) *scdata.contact_flags |= CONTACT_COHESION_MODEL;
         scdata.has_force_update = true;
         const double rinv = 1.0 / r;
         const double en[3] = {scdata.delta[0] * rinv, scdata.delta[1] * rinv, scdata.delta[2] * rinv};
@@ -138,6 +162,7 @@ private:
     const int bondOffset_;
     IContactHistorySetup *const owner_;  // the pair style or the fix wall/gran of this instance
     bool tangentialReduce_;
+    bool eventCorrection_;
 };
 
 } // namespace ContactModels

@@ -19,9 +19,11 @@ COHESION_MODEL(COHESION_WILLETT_CAPILLARY,willett/capillary,42)
 #include "cohesion_model_base.h"
 #include "global_properties.h"
 #include "laws/willett.h"
+#include "event_timing.h"
 #include "cohesion_range.h"
 #include "property_checks.h"
 #include "normal_force.h"
+#include "update.h"
 #include <cmath>
 
 namespace wetgran {
@@ -51,7 +53,8 @@ public:
         // One flag and the three cached constants of wetgran::laws::WillettBridge, in order.
         bridgeOffset_(hsetup->add_history_value("willettBridge", "0")),
         owner_(hsetup),
-        tangentialReduce_(false)
+        tangentialReduce_(false),
+        eventCorrection_(true)
     {
         hsetup->add_history_value("willettFmax", "0");
         hsetup->add_history_value("willettInvLength", "0");
@@ -61,6 +64,7 @@ public:
     void registerSettings(Settings &settings)
     {
         settings.registerOnOff("tangential_reduce", tangentialReduce_, false);
+        settings.registerOnOff("event_correction", eventCorrection_, true);
     }
 
     inline void postSettings(IContactHistorySetup *, ContactModelBase *) {}
@@ -89,7 +93,7 @@ public:
 
         // Rupture distance of each type pair at the smallest radii of its grains (s_crit falls
         // with r_eff); dry pairs form no bridge.
-        wetgran::registerBondRange(lmp, owner_, kStyle, "rupture distance", maxType,
+        wetgran::registerBondRange(lmp, owner_, kStyle, "rupture distance", wetgran::kWillettReserve, maxType,
                                    [this](int i, int j, double ri, double rj) {
                                        if (vb_[i][j] <= 0.0) return 0.0;
                                        const double rEff = rj == 0.0
@@ -99,19 +103,33 @@ public:
                                    });
     }
 
-    // In contact: form the bridge (if new and wet) and add -f_max along the normal.
+    // In contact: form the bridge (if new and wet) and add -f_max along the normal. With the
+    // event correction (laws/event_correction.h) the step in which the pair touches applies the
+    // impulse of the law's change of branch at the interpolated time of contact: from none to
+    // -f_max for a new bridge, from the gap branch back to -f_max for a bridged pair.
     void surfacesIntersect(SurfacesIntersectData &sidata, ForceData &i_forces, ForceData &j_forces)
     {
         double *const h = &sidata.contact_history[bridgeOffset_];
-        if (h[0] == 0.0 && !formBridge(sidata, h)) return;
+        const bool formed = h[0] == 0.0;
+        if (formed && !formBridge(sidata, h)) return;
+        double fn = -h[1];
+        if (eventCorrection_) {
+            using namespace wetgran::laws;
+            const WillettTouching touching = {h[1]};
+            const WillettOnGap onGap = {{h[1], h[2], h[3]}};
+            const double gap = sidata.r - sidata.radsum;
+            fn = formed ? wetgran::lawOverStepInContact(sidata, gap, update->dt, NoBond(), touching)
+                        : wetgran::lawOverStepInContact(sidata, gap, update->dt, onGap, touching);
+        }
         if (sidata.contact_flags) *sidata.contact_flags |= CONTACT_COHESION_MODEL;
 
-        const double fn = -h[1];
         if (tangentialReduce_) sidata.Fn += fn;
         wetgran::addNormalForce(fn, sidata.en, sidata.is_wall, sidata.area_ratio, i_forces, j_forces);
     }
 
-    // Not touching: the bridge pulls with eq. 7 until the gap exceeds s_crit, then breaks.
+    // Not touching: the bridge pulls with eq. 7 until the gap exceeds s_crit, then breaks. With
+    // the event correction, the step that leaves contact (a kink of the law) or passes s_crit
+    // (a jump) applies the impulse of the change of branch at the interpolated time.
     void surfacesClose(SurfacesCloseData &scdata, ForceData &i_forces, ForceData &j_forces)
     {
         double *const h = &scdata.contact_history[bridgeOffset_];
@@ -119,17 +137,26 @@ public:
             if (scdata.contact_flags) *scdata.contact_flags &= ~CONTACT_COHESION_MODEL;
             return;
         }
-        const wetgran::laws::WillettBridge bridge = {h[1], h[2], h[3]};
+        using namespace wetgran::laws;
+        const WillettBridge bridge = {h[1], h[2], h[3]};
         const double r = std::sqrt(scdata.rsq);
         const double s = r - scdata.radsum;
+        double fn;
         if (s > bridge.sCrit) {
             h[0] = h[1] = h[2] = h[3] = 0.0;
             if (scdata.contact_flags) *scdata.contact_flags &= ~CONTACT_COHESION_MODEL;
-            return;
+            if (!eventCorrection_) return;
+            const WillettOnGap onGap = {bridge};
+            fn = wetgran::lawOverStep(scdata, s, bridge.sCrit, update->dt, onGap, NoBond());
+            if (fn == 0.0) return;
+        } else {
+            if (scdata.contact_flags) *scdata.contact_flags |= CONTACT_COHESION_MODEL;
+            const WillettTouching touching = {bridge.fmax};
+            const WillettOnGap onGap = {bridge};
+            fn = eventCorrection_ ? wetgran::lawOverStep(scdata, s, 0.0, update->dt, touching, onGap)
+                                  : willettForce(bridge, s);
         }
-        if (scdata.contact_flags) *scdata.contact_flags |= CONTACT_COHESION_MODEL;
         scdata.has_force_update = true;
-        const double fn = wetgran::laws::willettForce(bridge, s);
         const double rinv = 1.0 / r;
         const double en[3] = {scdata.delta[0] * rinv, scdata.delta[1] * rinv, scdata.delta[2] * rinv};
         wetgran::addNormalForce(fn, en, scdata.is_wall, scdata.area_ratio, i_forces, j_forces);
@@ -156,7 +183,7 @@ private:
                                 : wetgran::laws::willettEffectiveRadius(sidata.radi, sidata.radj);
         const wetgran::laws::WillettBridge b =
             wetgran::laws::willettBridge(rEff, vb, gamma_, pairTheta(itype, jtype));
-        wetgran::checkBondRange(neighbor, error, kStyle, "rupture distance", b.sCrit, sidata.radi,
+        wetgran::checkBondRange(neighbor, error, kStyle, "rupture distance", b.sCrit, wetgran::kWillettReserve, sidata.radi,
                                 sidata.radj, sidata.is_wall);
         h[0] = 1.0;
         h[1] = b.fmax;
@@ -172,6 +199,7 @@ private:
     const int bridgeOffset_;
     IContactHistorySetup *const owner_;  // the pair style or the fix wall/gran of this instance
     bool tangentialReduce_;
+    bool eventCorrection_;
 };
 
 } // namespace ContactModels

@@ -31,8 +31,13 @@
 namespace wetgran {
 
 // Reserve beyond the largest range, so that a bond is still seen in the step in which its gap
-// first exceeds the range (the same 10% LIGGGHTS' capillary models add).
-static const double kRangeReserve = 1.1;
+// first exceeds the range (which the event correction needs, and which clears the bond): the
+// range times the reserve must exceed the range plus one step of relative motion. 10% (as
+// LIGGGHTS' capillary models add) for Willett bridges, whose rupture distance is some 20-40%
+// of a radius; linear/irreversible's f0/k_c is only 1-3% of a radius, so doubling it costs
+// little in the neighbour lists and covers steps of up to the whole range.
+static const double kWillettReserve = 1.1;
+static const double kLinearIrreversibleReserve = 2.0;
 
 // Smallest radius per atom type (index 0 unused) among the grains present on any rank and those
 // that fixes will insert (fix insert/* through its particle distribution), as LIGGGHTS'
@@ -77,25 +82,25 @@ inline std::vector<int> wallAtomTypes(const LAMMPS_NS::FixWallGran *wall)
 // (FixWallGran::pre_force), whatever the contact distance factor: a longer bond would be
 // dropped silently, so the run stops before it starts.
 inline void checkPrimitiveWallRange(LAMMPS_NS::Neighbor *neighbor, LAMMPS_NS::Error *error,
-                                    const char *style, const char *rangeName, double range,
+                                    const char *style, const char *rangeName, double range, double reserve,
                                     const char *wallId, int wallType)
 {
-    if (kRangeReserve * range < neighbor->skin) return;
+    if (reserve * range < neighbor->skin) return;
     char msg[512];
     std::snprintf(msg, sizeof(msg),
                   "cohesion %s: bonds to the primitive wall of fix %s (atom type %d) reach %s %g m, but "
                   "LIGGGHTS keeps particles in a primitive wall's list only within the neighbor "
                   "skin (%g m). Use 'neighbor %g bin' or larger, or a mesh wall",
                   style, wallId, wallType, rangeName, range, neighbor->skin,
-                  kRangeReserve * range * 1.01);
+                  reserve * range * 1.01);
     error->all(FLERR, msg);
 }
 
-// The contact distance factor that keeps a bond of range `range` [m] in view between surfaces
-// whose radius sum is `radsum` (r_i + r_j for pairs, r_i for walls).
-inline double contactDistanceFactorFor(double range, double radsum)
+// The contact distance factor that keeps a bond of range `range` [m], with its reserve, in view
+// between surfaces whose radius sum is `radsum` (r_i + r_j for pairs, r_i for walls).
+inline double contactDistanceFactorFor(double range, double reserve, double radsum)
 {
-    return 1.0 + kRangeReserve * range / radsum;
+    return 1.0 + reserve * range / radsum;
 }
 
 // Registers the contact distance factor that the bonds of one instance of a style need, and
@@ -106,7 +111,7 @@ inline double contactDistanceFactorFor(double range, double radsum)
 // <= 0 means no bond.
 template <typename RangeAt>
 void registerBondRange(LAMMPS_NS::LAMMPS *lmp, LIGGGHTS::IContactHistorySetup *owner,
-                       const char *style, const char *rangeName, int maxType, RangeAt rangeAt)
+                       const char *style, const char *rangeName, double reserve, int maxType, RangeAt rangeAt)
 {
     const std::vector<double> radius = grainRadiusPerType(lmp, maxType);
     const double none = std::numeric_limits<double>::infinity();
@@ -115,8 +120,8 @@ void registerBondRange(LAMMPS_NS::LAMMPS *lmp, LIGGGHTS::IContactHistorySetup *o
     double factor = 1.0, radsum = 0.0, range = 0.0;
     int typeI = 0, typeJ = 0;
     auto consider = [&](int i, int j, double rs, double r) {
-        if (r <= 0.0 || contactDistanceFactorFor(r, rs) <= factor) return;
-        factor = contactDistanceFactorFor(r, rs);
+        if (r <= 0.0 || contactDistanceFactorFor(r, reserve, rs) <= factor) return;
+        factor = contactDistanceFactorFor(r, reserve, rs);
         typeI = i, typeJ = j, radsum = rs, range = r;
     };
     if (!wall) {
@@ -133,7 +138,7 @@ void registerBondRange(LAMMPS_NS::LAMMPS *lmp, LIGGGHTS::IContactHistorySetup *o
                 const double r = rangeAt(i, w, radius[i], 0.0);
                 consider(i, w, radius[i], r);
                 if (r > 0.0 && !wall->is_mesh_wall())
-                    checkPrimitiveWallRange(lmp->neighbor, lmp->error, style, rangeName, r, wall->id, w);
+                    checkPrimitiveWallRange(lmp->neighbor, lmp->error, style, rangeName, r, reserve, wall->id, w);
             }
         }
     }
@@ -159,7 +164,7 @@ void registerBondRange(LAMMPS_NS::LAMMPS *lmp, LIGGGHTS::IContactHistorySetup *o
 // Stops the run when a new bond of range `range` cannot be followed by LIGGGHTS' neighbour
 // lists, e.g. a particle smaller than any the run knew of at init time.
 inline void checkBondRange(LAMMPS_NS::Neighbor *neighbor, LAMMPS_NS::Error *error,
-                           const char *style, const char *rangeName, double range,
+                           const char *style, const char *rangeName, double range, double reserve,
                            double radi, double radj, bool isWall)
 {
     const double radsum = isWall ? radi : radi + radj;
@@ -172,7 +177,7 @@ inline void checkBondRange(LAMMPS_NS::Neighbor *neighbor, LAMMPS_NS::Error *erro
                   "the grains then present or to be inserted). Set 'neigh_modify "
                   "contact_distance_factor %g' or larger, or make the smallest particles known before the run",
                   style, rangeName, range, reach, radi, isWall ? 0.0 : radj,
-                  neighbor->contactDistanceFactor, contactDistanceFactorFor(range, radsum));
+                  neighbor->contactDistanceFactor, contactDistanceFactorFor(range, reserve, radsum));
     error->one(FLERR, msg);
 }
 

@@ -111,11 +111,13 @@ def collision_work(c):
     return cohesion_laws.willett_work(r_eff, c["Vb"], c["gamma"], c["theta"])
 
 
-def run_collision(liggghts, c, dt, workdir):
-    """Runs in.collision; returns (kinetic energy lost, closed-form work, final gap)."""
-    out = os.path.join(workdir, "{}-collision-dt{:g}.txt".format(c["cohesion"], dt))
+def run_collision(liggghts, c, dt, workdir, **extra):
+    """Runs in.collision (extra: deck variables, e.g. gap0, event_correction); returns (kinetic
+    energy lost, closed-form work, final gap)."""
+    out = os.path.join(workdir, "{}-collision-dt{:g}{}.txt".format(
+        c["cohesion"], dt, "".join("-{}{}".format(k, v) for k, v in sorted(extra.items()))))
     variables = {k: c[k] for k in DECK_VARS if k in c and k != "target"}
-    variables.update(dt=dt, out=out)
+    variables.update(dt=dt, out=out, **extra)
     run_deck(liggghts, "in.collision", variables, workdir)
     with open(out) as f:
         _, ke0, ke1, gap = (float(x) for x in f.read().split())

@@ -21,6 +21,17 @@ inline double linearIrreversibleForce(double delta, double f0, double kc)
     return f < 0.0 ? f : 0.0;
 }
 
+// The two branches of the law as functions of the gap s = -delta, each continued beyond its
+// ends, for the event correction (laws/event_correction.h): touching, and on the gap.
+struct LinearIrreversibleTouching {
+    double f0;
+    double operator()(double) const { return -f0; }
+};
+struct LinearIrreversibleOnGap {
+    double f0, kc;
+    double operator()(double s) const { return -f0 + kc * s; }
+};
+
 // True while a pair that has touched is still held (delta above -f0/k_c).
 inline bool linearIrreversibleHolds(double delta, double f0, double kc)
 {

@@ -52,14 +52,30 @@ inline WillettBridge willettBridge(double rEff, double vb, double gamma, double 
     return b;
 }
 
+// The two branches of the law as functions of the gap s, each continued beyond its ends, for
+// the event correction (laws/event_correction.h): touching, and on the gap (eq. 7 without the
+// cut-offs at contact and rupture).
+struct WillettTouching {
+    double fmax;
+    double operator()(double) const { return -fmax; }
+};
+struct WillettOnGap {
+    WillettBridge bridge;
+    double operator()(double s) const
+    {
+        const double sh = s * bridge.invLength;
+        return -bridge.fmax / (1.0 + sh * (1.05 + 2.5 * sh));
+    }
+};
+
 // Eqs. 7 and 10: -fmax in contact (s <= 0), -fmax / (1 + 1.05 s_hat + 2.5 s_hat^2) on the gap
 // 0 < s <= s_crit, zero beyond (the caller then ruptures the bridge).
 inline double willettForce(const WillettBridge &b, double s)
 {
     if (s <= 0.0) return -b.fmax;
     if (s > b.sCrit) return 0.0;
-    const double sh = s * b.invLength;
-    return -b.fmax / (1.0 + sh * (1.05 + 2.5 * sh));
+    const WillettOnGap onGap = {b};
+    return onGap(s);
 }
 
 // Work to pull a bridge from contact to rupture, integral of |f| ds over 0..s_crit. With

@@ -24,9 +24,14 @@ def test_curve_matches_closed_form(liggghts, tmp_path, case):
     table = force_curve.compare(force_curve.load_curve(path), case)
 
     smooth = table[table["smooth"]]
-    assert smooth["rel_err"].max() < 1e-9
-    # Only the few samples that land on contact or rupture (to within 1 pm) are left out.
-    assert (~table["smooth"]).sum() <= 8
+    assert smooth[~smooth["event"]]["rel_err"].max() < 1e-9
+    # Event steps (bond formed, contact left or regained, rupture): the correction's force, whose
+    # interpolated time depends on the previous gap, known here to the printed 15 digits.
+    events = smooth[smooth["event"]]
+    assert len(events) >= 4 and events["rel_err"].max() < 1e-6
+    # Only the few samples that land on contact or rupture (to within 1 pm), and the sample after
+    # each, are left out.
+    assert (~table["smooth"]).sum() <= 16
 
     # The path really exercises every branch: two bonds (one per contact), each broken.
     bonded = table["bonded"].to_numpy().astype(int)
@@ -34,8 +39,9 @@ def test_curve_matches_closed_form(liggghts, tmp_path, case):
     assert np.count_nonzero(np.diff(bonded) == -1) == 2
     gap_bonded = smooth[(smooth["delta"] < 0) & smooth["bonded"]]
     assert len(gap_bonded) > 100 and (gap_bonded["measured"] < 0).all()
-    # Re-approach after rupture: no force until the pair touches again.
-    first_break = np.flatnonzero(np.diff(bonded) == -1)[0] + 1
+    # Re-approach after rupture: no force until the pair touches again (after the rupture step,
+    # which carries the event correction's impulse).
+    first_break = np.flatnonzero(np.diff(bonded) == -1)[0] + 2
     second_bond = np.flatnonzero(np.diff(bonded) == 1)[1] + 1
     assert (table["measured"].iloc[first_break:second_bond] == 0).all()
 

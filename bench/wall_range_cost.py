@@ -59,34 +59,45 @@ def packing(liggghts, work):
     return path
 
 
-def main(argv=None):
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+def arguments(doc, argv):
+    p = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--liggghts", default=os.path.join(ROOT, "build", "liggghts"))
     p.add_argument("--rounds", type=int, default=3)
     p.add_argument("--steps", type=int, default=2000)
     p.add_argument("--out", default=os.path.join(ROOT, "bench", "results"))
-    args = p.parse_args(argv)
-    started = time.time()
+    return p.parse_args(argv)
+
+
+def timed_rounds(args, configs):
+    """Every config (name, deck variables, extra columns; the first is dry) once per round on
+    the box, interleaved; per config the first round's sizes, the best time, and the median
+    and range of its ratio to dry within the rounds."""
     work = os.path.join(ROOT, "runs", "bench_wall_range")
-    packing_path = packing(args.liggghts, work)
-    pair, wall = factors()
-    configs = [("dry", {"wet": 0}, None), ("willett 42 nl, factor now (pairs)", {"wet": 1}, pair),
-               ("willett 42 nl, factor before (walls)", {"wet": 1, "cdf": wall}, wall)]
+    box = packing(args.liggghts, work)
     rows = []
     for k in range(args.rounds):
-        for name, variables, factor in configs:
-            row = run(args.liggghts, work, dict(variables, fill=0, packing=packing_path, steps=args.steps))
-            rows.append(dict(row, config=name, round=k, expected_factor=factor))
+        for name, variables, extra in configs:
+            row = run(args.liggghts, work, dict(variables, fill=0, packing=box, steps=args.steps))
+            rows.append(dict(row, config=name, round=k, **extra))
             print("round {} {:38s} {:6.2f} s  {:5.2f} neighbours/grain".format(
                 k, name, row["seconds"], row["neighbours_per_grain"]), flush=True)
     table = pd.DataFrame(rows)
-    dry = table[table["config"] == "dry"].set_index("round")["seconds"]
+    dry = table[table["config"] == configs[0][0]].set_index("round")["seconds"]
     table["ratio_to_dry"] = table["seconds"] / table["round"].map(dry)
-    best = table.groupby("config", sort=False).agg(
-        grains=("grains", "first"), steps=("steps", "first"), neighbours_per_grain=("neighbours_per_grain", "first"),
-        expected_factor=("expected_factor", "first"), registered_factor=("registered_factor", "first"),
+    firsts = {c: (c, "first") for c in table.columns if c not in ("config", "round", "seconds", "ratio_to_dry")}
+    return table.groupby("config", sort=False).agg(
         seconds_best=("seconds", "min"), ratio_median=("ratio_to_dry", "median"),
-        ratio_min=("ratio_to_dry", "min"), ratio_max=("ratio_to_dry", "max")).reset_index()
+        ratio_min=("ratio_to_dry", "min"), ratio_max=("ratio_to_dry", "max"), **firsts).reset_index()
+
+
+def main(argv=None):
+    args = arguments(__doc__, argv)
+    started = time.time()
+    pair, wall = factors()
+    configs = [("dry", {"wet": 0}, {"expected_factor": None}),
+               ("willett 42 nl, factor now (pairs)", {"wet": 1}, {"expected_factor": pair}),
+               ("willett 42 nl, factor before (walls)", {"wet": 1, "cdf": wall}, {"expected_factor": wall})]
+    best = timed_rounds(args, configs)
     os.makedirs(args.out, exist_ok=True)
     best.to_csv(os.path.join(args.out, "wall_range_cost.csv"), index=False)
     print(best.to_string(index=False))

@@ -147,8 +147,10 @@ def main(argv=None):
         print("[{}/{}] force curve {}".format(k + 1, len(cases), c["name"]), flush=True)
         table = force_curve.compare(force_curve.load_curve(run_force_curve(args.liggghts, c, args.out)[0]), c)
         smooth = table[table["smooth"]]
-        worst = float(smooth["rel_err"].max())
+        worst = float(smooth[~smooth["event"]]["rel_err"].max())
         summary["curves"].append({"case": c["name"], "samples": len(table), "max_rel_err": worst,
+                                  "event_steps": int(smooth["event"].sum()),
+                                  "max_rel_err_events": float(smooth[smooth["event"]]["rel_err"].max()),
                                   "samples_at_jumps": int((~table["smooth"]).sum()),
                                   "bonded_samples": int(table["bonded"].sum())})
         force_curve.plot_curve(axes.flat[k], table, "{}\nmax rel. error {:.1e}".format(c["name"], worst))
@@ -170,7 +172,7 @@ def main(argv=None):
         ax.loglog(dts, errors, "o-", label=c["cohesion"])
     ax.set_xlabel("time step [s]")
     ax.set_ylabel("|energy lost - adhesive work| / work")
-    ax.set_title("Free head-on collision, undamped: energy balance")
+    ax.set_title("Free head-on collision, undamped: energy balance (event correction on)")
     ax.grid(True, which="both", alpha=0.3)
     ax.legend()
     fig.tight_layout()
@@ -180,11 +182,14 @@ def main(argv=None):
     with open(os.path.join(args.out, "summary.json"), "w") as f:
         json.dump(summary, f, indent=2)
     lines = ["# Verification of the cohesion styles", "",
-             "Force-separation curves: relative error where the law is smooth (samples within 1 pm",
-             "of contact or rupture are counted apart).", "",
-             "| case | samples | bonded | at jumps | max rel. error |", "|---|---|---|---|---|"]
-    lines += ["| {case} | {samples} | {bonded_samples} | {samples_at_jumps} | {max_rel_err:.2e} |".format(**r)
-              for r in summary["curves"]]
+             "Force-separation curves: relative error between events, and at the event steps (bond",
+             "formed, contact left or regained, rupture: the event correction's force, whose timing",
+             "comes from the previous gap, known to the printed 15 digits); samples within 1 pm of",
+             "contact or rupture, and the one after each, are counted apart.", "",
+             "| case | samples | bonded | at jumps | max rel. error | event steps | max rel. error there |",
+             "|---|---|---|---|---|---|---|"]
+    lines += ["| {case} | {samples} | {bonded_samples} | {samples_at_jumps} | {max_rel_err:.2e} | {event_steps} | "
+              "{max_rel_err_events:.2e} |".format(**r) for r in summary["curves"]]
     lines += ["", "| collision | dt [s] | energy lost [J] | closed form [J] | rel. error |", "|---|---|---|---|---|"]
     lines += ["| {cohesion} | {dt:g} | {energy_lost:.6e} | {closed_form_work:.6e} | {rel_err:.2e} |".format(**r)
               for r in summary["collisions"]]

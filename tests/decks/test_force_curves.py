@@ -28,7 +28,7 @@ def test_curve_matches_closed_form(liggghts, tmp_path, case):
     # Event steps (bond formed, contact left or regained, rupture): the correction's force, whose
     # interpolated time depends on the previous gap, known here to the printed 15 digits.
     events = smooth[smooth["event"]]
-    assert len(events) >= 4 and events["rel_err"].max() < 1e-6
+    assert len(events) >= 4 and events["rel_err"].max() < 1e-7
     # Only the few samples that land on contact or rupture (to within 1 pm), and the sample after
     # each, are left out.
     assert (~table["smooth"]).sum() <= 16

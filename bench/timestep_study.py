@@ -206,6 +206,9 @@ def plot(table, path):
                ("peak_overlap_error", "peak overlap"),
                ("bond_work_error", "adhesive work: the bond's work along the trajectory")]
     fig, axes = plt.subplots(2, 2, figsize=(14, 10))
+    # One colour per law and target, the same with and without the event correction.
+    keys = list(dict.fromkeys((m.replace(" (no correction)", ""), t) for m, t in zip(table["model"], table["target"])))
+    colour = {k: plt.cm.tab20(i % 20) for i, k in enumerate(keys)}
     for ax, (col, title) in zip(axes.ravel(), metrics):
         for (model, target), g in table.groupby(["model", "target"], sort=False):
             if col not in g or g[col].isna().all():
@@ -215,6 +218,7 @@ def plot(table, path):
             style = ("-" if target == "pair" else "--")
             line, = ax.loglog(ok["steps_per_tc"], ok[col].clip(lower=1e-12), style + ("x" if uncorrected else "o"),
                               ms=3, lw=0.8 if uncorrected else 1.5, alpha=0.6 if uncorrected else 1.0,
+                              color=colour[(model.replace(" (no correction)", ""), target)],
                               label="{} ({})".format(model, target))
             bad = g[g["failed"].notna()] if "failed" in g else g.iloc[0:0]
             if len(bad):

@@ -141,6 +141,7 @@ public:
             if (fn == 0.0) return;
         } else {
             if (scdata.contact_flags) *scdata.contact_flags |= CONTACT_COHESION_MODEL;
+            reachGuard_.check(lmp, kStyle, "range f0/k_c", linearIrreversibleRange(f0, kc), scdata, update->dt);
             if (eventCorrection_) fn = wetgran::lawOverStep(scdata, gap, 0.0, update->dt, touching, onGap);
         }
         scdata.has_force_update = true;
@@ -163,6 +164,7 @@ private:
     IContactHistorySetup *const owner_;  // the pair style or the fix wall/gran of this instance
     bool tangentialReduce_;
     bool eventCorrection_;
+    wetgran::ReachGuard reachGuard_;
 };
 
 } // namespace ContactModels

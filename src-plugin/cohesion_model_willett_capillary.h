@@ -151,6 +151,7 @@ public:
             if (fn == 0.0) return;
         } else {
             if (scdata.contact_flags) *scdata.contact_flags |= CONTACT_COHESION_MODEL;
+            reachGuard_.check(lmp, kStyle, "rupture distance", bridge.sCrit, scdata, update->dt);
             const WillettTouching touching = {bridge.fmax};
             const WillettOnGap onGap = {bridge};
             fn = eventCorrection_ ? wetgran::lawOverStep(scdata, s, 0.0, update->dt, touching, onGap)
@@ -200,6 +201,7 @@ private:
     IContactHistorySetup *const owner_;  // the pair style or the fix wall/gran of this instance
     bool tangentialReduce_;
     bool eventCorrection_;
+    wetgran::ReachGuard reachGuard_;
 };
 
 } // namespace ContactModels

@@ -25,6 +25,7 @@
 #include <mpi.h>
 #include <cstdio>
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <vector>
 
@@ -180,6 +181,44 @@ inline void checkBondRange(LAMMPS_NS::Neighbor *neighbor, LAMMPS_NS::Error *erro
                   neighbor->contactDistanceFactor, contactDistanceFactorFor(range, reserve, radsum));
     error->one(FLERR, msg);
 }
+
+// A bonded pair on the gap whose relative motion in one step exceeds how far LIGGGHTS' contact
+// distance reaches beyond the bond's range can leave its view before the step past the range is
+// evaluated: the rupture (and its event correction) is then missed and the bond stays set until
+// the pair leaves the neighbour list. Checked while bonded on the gap; warns once per instance,
+// on the rank that sees it (stderr where that rank has no screen).
+class ReachGuard {
+public:
+    ReachGuard() : warned_(false) {}
+
+    void check(LAMMPS_NS::LAMMPS *lmp, const char *style, const char *rangeName, double range,
+               const LIGGGHTS::ContactModels::SurfacesCloseData &data, double dt)
+    {
+        if (warned_) return;
+        double step2 = 0.0;
+        for (int k = 0; k < 3; ++k) {
+            const double d = (data.v_i[k] - (data.v_j ? data.v_j[k] : 0.0)) * dt;
+            step2 += d * d;
+        }
+        const double margin = (lmp->neighbor->contactDistanceFactor - 1.0) * data.radsum - range;
+        if (step2 <= margin * margin) return;
+        warned_ = true;
+        const double step = std::sqrt(step2);
+        char msg[640];
+        std::snprintf(msg, sizeof(msg),
+                      "cohesion %s: a bonded pair moves %g m in one step, more than the %g m by which "
+                      "LIGGGHTS' contact distance reaches beyond its %s (%g m): its rupture can fall "
+                      "outside the contact distance and be missed (the bond then stays until the pair "
+                      "leaves the neighbour list). Use a smaller time step, or 'neigh_modify "
+                      "contact_distance_factor %g' or larger",
+                      style, step, margin, rangeName, range, 1.0 + 1.1 * (range + step) / data.radsum);
+        if (lmp->screen) lmp->error->warning(FLERR, msg);
+        else std::fprintf(stderr, "WARNING: %s\n", msg);
+    }
+
+private:
+    bool warned_;
+};
 
 } // namespace wetgran
 

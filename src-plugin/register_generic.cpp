@@ -67,8 +67,8 @@ void noteGeneric(LAMMPS_NS::LAMMPS *lmp, const std::string &what, int64_t hash)
 {
     if (lmp->comm->me != 0) return;
     std::string note = what + " (" + describe(hash) + ") has no optimized variant in "
-        "this build: it runs LIGGGHTS' generic contact model with this package's models, up to 20% "
-        "slower (rebuilding LIGGGHTS, as the warning above says, is not needed). Optimized: " WETGRAN_OPTIMIZED_VARIANTS;
+        "this build: it runs LIGGGHTS' generic contact model with this package's models, slower "
+        "(LIGGGHTS puts it at up to 20%; rebuilding LIGGGHTS, as its warning says, is not needed). Optimized: " WETGRAN_OPTIMIZED_VARIANTS;
     lmp->error->warning(FLERR, note.c_str());
 }
 

@@ -4,13 +4,14 @@ their own types or of the grains' type, dry walls next to a wet pair style, and 
 inserted later, smaller than any present at init. Each instance of a style (the pair style, each
 fix wall/gran) prints the factor it registers; the tests compare it with the closed form
 (eq. 8) and count the neighbours that it costs."""
+import os
 import re
 import subprocess
 
-import numpy as np
 import pytest
 
 import run_cases
+import tutorial_decks
 from postproc import cohesion_laws
 
 RESERVE = 1.1  # src-plugin/cohesion_range.h: kRangeReserve
@@ -103,7 +104,7 @@ def _deck(wall_cohesion="willett/capillary", plane_type=3, mesh_type=4):
                        zeros=_matrix(lambda i, j: 0), vb=_matrix(_vb),
                        theta=" ".join(str(THETA[t]) for t in range(1, 5)), wall_cohesion=wall_cohesion,
                        plane_type=plane_type, mesh_type=mesh_type,
-                       mesh=run_cases.os.path.join(run_cases.ROOT, "meshes", "verify_plane.stl"),
+                       mesh=os.path.join(run_cases.ROOT, "meshes", "verify_plane.stl"),
                        d1=2 * RADIUS[1], d2=2 * RADIUS[2])
 
 
@@ -179,6 +180,5 @@ def test_grains_inserted_later_smaller_than_any_present(liggghts, tmp_path):
     output = _run(liggghts, tmp_path, SMALL_LATER.format(setup=run_cases.GRANULAR_SETUP, r_small=r_small))
     s = cohesion_laws.willett_rupture_distance(r_small, 4.2e-12, 20.0)
     assert _factors(output)["pair style"] == pytest.approx(1.0 + RESERVE * s / (2 * r_small), rel=1e-5)
-    import tutorial_decks
     events = tutorial_decks.bond_events(tutorial_decks._snapshots(str(tmp_path / "bonds.*")), unordered=True)
     assert events["formed"] > 20 and events["ruptured"] > 0, events

@@ -54,6 +54,45 @@ target_link_libraries(liggghts PRIVATE wetgran_laws "${LIGGGHTS_LIBRARY}" MPI::M
 target_compile_options(liggghts PRIVATE -Wall -Wno-unused-variable -Wno-unused-but-set-variable -Wno-maybe-uninitialized)
 install(TARGETS liggghts RUNTIME DESTINATION bin)
 
+# The interpreter that imports numpy, pandas and pytest: Debian's /usr/bin/python3 first
+# (a pyenv python3 on PATH does not see Debian's python3-* packages).
+set(_candidates /usr/bin/python3)
+find_program(_path_python NAMES python3)
+list(APPEND _candidates ${_path_python})
+set(WETGRAN_PYTHON "" CACHE FILEPATH "Python 3 with numpy, pandas, matplotlib and pytest")
+if(NOT WETGRAN_PYTHON)
+    foreach(candidate IN LISTS _candidates)
+        execute_process(COMMAND ${candidate} -c "import numpy, pandas, matplotlib, pytest"
+                        RESULT_VARIABLE bad OUTPUT_QUIET ERROR_QUIET)
+        if(bad EQUAL 0)
+            set(WETGRAN_PYTHON "${candidate}" CACHE FILEPATH "" FORCE)
+            break()
+        endif()
+    endforeach()
+endif()
+if(NOT WETGRAN_PYTHON)
+    message(FATAL_ERROR "no python3 imports numpy, pandas, matplotlib and pytest: "
+                        "apt-get install python3-numpy python3-pandas python3-matplotlib python3-pytest")
+endif()
+message(STATUS "postproc and the deck tests use ${WETGRAN_PYTHON}")
+
+
+# postproc's compiled deposition kernel, a Python extension for that interpreter (pybind11-dev),
+# put in build/postproc/ where postproc/kernel.py looks for it.
+set(PYBIND11_FINDPYTHON ON)
+set(Python_EXECUTABLE "${WETGRAN_PYTHON}")
+find_package(pybind11 CONFIG)
+if(NOT pybind11_FOUND)
+    message(FATAL_ERROR "pybind11 not found: apt-get install pybind11-dev python3-dev")
+endif()
+pybind11_add_module(_cg_kernel postproc/kernel/cg_kernel.cpp)
+# Built where it runs (scripts/setup.sh on each machine), so it may use that machine's
+# instructions: inline floor/sqrt and FMA make it ~2x faster than the x86-64 baseline.
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-march=native WETGRAN_HAS_MARCH_NATIVE)
+target_compile_options(_cg_kernel PRIVATE -O3 -fno-math-errno -Wall $<$<BOOL:${WETGRAN_HAS_MARCH_NATIVE}>:-march=native>)
+set_target_properties(_cg_kernel PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/postproc")
+
 include(CTest)
 if(BUILD_TESTING)
     add_subdirectory(tests)

@@ -12,6 +12,8 @@ cylindrical components (r, psi, z) at each point before the angular average.
 import numpy as np
 import pandas as pd
 
+from . import kernel as compiled_kernel
+
 COMPONENTS = ("rr", "pp", "zz", "rp", "rz", "pz")
 BRANCH_POINTS = 8
 
@@ -45,6 +47,14 @@ class CoarseGrainer:
         return psi <= (self.psi_range[1] - self.psi_range[0])
 
     def add_particles(self, frame):
+        g = self.grid
+        if g.backend == "compiled":
+            self.mass_in_range += compiled_kernel.load().deposit_grains(
+                self.particle_sums, frame[["x", "y", "z"]].to_numpy(dtype=float),
+                frame[["vx", "vy", "vz"]].to_numpy(dtype=float), frame["mass"].to_numpy(dtype=float),
+                frame["radius"].to_numpy(dtype=float), psi_range=self.psi_range, **g.kernel_arguments())
+            self.n_snapshots += 1
+            return
         x, y, z = (frame[c].to_numpy() for c in ("x", "y", "z"))
         keep = self._in_sector(x, y)
         x, y, z = x[keep], y[keep], z[keep]
@@ -57,8 +67,7 @@ class CoarseGrainer:
         mvv = m[:, None] * _sym_outer(v, v)
         values = np.column_stack([m, m * v[0], m * v[1], m * v[2], mvv, 4.0 / 3.0 * np.pi * rad ** 3,
                                   np.ones(len(m)), m * v[1] / r])
-        self.particle_sums += self.grid.deposit(r, z, values)
-        g = self.grid
+        self.particle_sums += g.deposit(r, z, values)
         on_grid = (r >= g.r_edges[0]) & (r < g.r_edges[-1]) & (z >= g.z_edges[0]) & (z < g.z_edges[-1])
         self.mass_in_range += m[on_grid].sum()
         self.n_snapshots += 1
@@ -67,6 +76,10 @@ class CoarseGrainer:
         """Contacts: force on the grain at `end`, branch from `start` to `end` (n x 3 each)."""
         start, end, force = (np.asarray(a, dtype=float).reshape(-1, 3) for a in (start, end, force))
         if len(force) == 0:
+            return
+        if self.grid.backend == "compiled":
+            compiled_kernel.load().deposit_branches(self.contact_sums, start, end, force, psi_range=self.psi_range,
+                                                    points=BRANCH_POINTS, **self.grid.kernel_arguments())
             return
         branch = end - start
         t = (np.arange(BRANCH_POINTS) + 0.5) / BRANCH_POINTS

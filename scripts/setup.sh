@@ -5,7 +5,8 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
 packages=(liggghts libliggghts-dev liggghts-doc openmpi-bin libopenmpi-dev cmake g++ make binutils
-          libgtest-dev python3-numpy python3-pandas python3-scipy python3-matplotlib python3-pytest)
+          libgtest-dev python3-numpy python3-pandas python3-scipy python3-matplotlib python3-pytest
+          python3-dev pybind11-dev python3-vtk9)
 missing=()
 for p in "${packages[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

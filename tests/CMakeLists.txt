@@ -13,28 +13,6 @@ add_executable(test_sector_geometry unit/test_sector_geometry.cpp)
 target_link_libraries(test_sector_geometry PRIVATE wetgran_laws GTest::gtest_main)
 gtest_discover_tests(test_sector_geometry)
 
-# The interpreter that imports numpy, pandas and pytest: Debian's /usr/bin/python3 first
-# (a pyenv python3 on PATH does not see Debian's python3-* packages).
-set(_candidates /usr/bin/python3)
-find_program(_path_python NAMES python3)
-list(APPEND _candidates ${_path_python})
-set(WETGRAN_PYTHON "" CACHE FILEPATH "Python 3 with numpy, pandas, matplotlib and pytest")
-if(NOT WETGRAN_PYTHON)
-    foreach(candidate IN LISTS _candidates)
-        execute_process(COMMAND ${candidate} -c "import numpy, pandas, matplotlib, pytest"
-                        RESULT_VARIABLE bad OUTPUT_QUIET ERROR_QUIET)
-        if(bad EQUAL 0)
-            set(WETGRAN_PYTHON "${candidate}" CACHE FILEPATH "" FORCE)
-            break()
-        endif()
-    endforeach()
-endif()
-if(NOT WETGRAN_PYTHON)
-    message(FATAL_ERROR "no python3 imports numpy, pandas, matplotlib and pytest: "
-                        "apt-get install python3-numpy python3-pandas python3-matplotlib python3-pytest")
-endif()
-message(STATUS "deck tests use ${WETGRAN_PYTHON}")
-
 file(GLOB deck_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/decks/test_*.py")
 foreach(test_file IN LISTS deck_tests)
     get_filename_component(name "${test_file}" NAME_WE)

@@ -40,6 +40,15 @@ class CoarseGrainer:
         self.contact_sums = np.zeros(grid.shape + (6,))
         self.mass_in_range = 0.0  # sum over snapshots of the mass whose centre is on the grid
 
+    def merge(self, other):
+        """Adds the snapshots of another CoarseGrainer on the same grid (sums are additive)."""
+        if other.grid is not self.grid:
+            raise ValueError("merge: the two coarse-grainers must share one grid")
+        self.particle_sums += other.particle_sums
+        self.contact_sums += other.contact_sums
+        self.mass_in_range += other.mass_in_range
+        self.n_snapshots += other.n_snapshots
+
     def _in_sector(self, x, y):
         if self.psi_range is None:
             return np.ones(len(x), dtype=bool)

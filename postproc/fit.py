@@ -13,7 +13,7 @@ def erf_profile(r, r_c, w):
 
 def shear_band(fields, geometry, f_rot, min_cells=4):
     """R_c(z), W(z) and their standard errors (from the fit's covariance), one row per height
-    with at least min_cells unmasked cells."""
+    with at least min_cells unmasked cells and a fit whose errors are below the cell's width."""
     rows = []
     omega_wall = 2.0 * np.pi * f_rot
     for z, layer in fields.groupby("z"):
@@ -27,6 +27,8 @@ def shear_band(fields, geometry, f_rot, min_cells=4):
         except (RuntimeError, ValueError):
             continue
         err = np.sqrt(np.diag(cov))
+        if not np.all(np.isfinite(err)) or np.any(err > geometry["R_o"] - geometry["R_i"]):
+            continue  # the data do not determine the profile (e.g. a layer that barely moves)
         rows.append({"z": float(z), "R_c": p[0], "R_c_err": err[0], "W": p[1], "W_err": err[1]})
     return pd.DataFrame(rows, columns=["z", "R_c", "R_c_err", "W", "W_err"])
 

@@ -137,3 +137,24 @@ def cohesion_against_volume(points, path):
     ax.errorbar(np.array(vb) * 1e12, c, yerr=err, fmt="o-")
     _finish(fig, ax, "liquid bridge volume V_b [nl]", "macroscopic cohesion c [Pa]",
             "c against V_b (eq. 12 fits)", path, legend=False)
+
+
+def band_evolution(evolution, info, path, n_heights=3):
+    """R_c and W against time (window middles) at a few heights: does the band settle?"""
+    fig, (ax_r, ax_w) = plt.subplots(1, 2, figsize=(11, 4.2))
+    heights = sorted(evolution["z"].unique())
+    picks = [heights[round(k * (len(heights) - 1) / max(n_heights - 1, 1))] for k in range(n_heights)] if heights else []
+    for z in sorted(set(picks)):
+        rows = evolution[evolution["z"] == z]
+        t = 0.5 * (rows["t_first"] + rows["t_last"])
+        ax_r.errorbar(t, rows["R_c"] * 1e3, yerr=rows["R_c_err"] * 1e3, marker="o", capsize=3,
+                      label="z = {:.1f} mm".format(z * 1e3))
+        ax_w.errorbar(t, rows["W"] * 1e3, yerr=rows["W_err"] * 1e3, marker="o", capsize=3,
+                      label="z = {:.1f} mm".format(z * 1e3))
+    n = int(evolution["n_snapshots"].max()) if len(evolution) else 0
+    title = "{} scene, {}: shear band per window of {} snapshots".format(info["scene"], _label(info), n)
+    ax_r.set_xlabel("t [s]")
+    ax_r.set_ylabel("R_c [mm]")
+    ax_r.set_title(title, fontsize=10)
+    ax_r.legend(fontsize=8)
+    _finish(fig, ax_w, "t [s]", "W [mm]", "width of the band (eq. 11), fit errors as bars", path)

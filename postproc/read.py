@@ -7,6 +7,7 @@ A file may hold one snapshot or many; snapshots are yielded one at a time, so me
 bounded by one snapshot.
 """
 import glob
+import io
 import json
 import os
 
@@ -21,65 +22,101 @@ class DumpError(ValueError):
     """A dump that cannot be read; the message names the file and what is wrong."""
 
 
-def _snapshot_starts(lines, path):
-    starts = [i for i, l in enumerate(lines) if l.startswith("ITEM: TIMESTEP")]
+_TIMESTEP = b"ITEM: TIMESTEP"
+
+
+def _snapshot_starts(data, path):
+    """Byte offsets of the snapshots ('ITEM: TIMESTEP' at a line start) in a dump's bytes."""
+    starts, at = [], data.find(_TIMESTEP)
+    while at >= 0:
+        if at == 0 or data[at - 1:at] == b"\n":
+            starts.append(at)
+        at = data.find(_TIMESTEP, at + 1)
     if not starts:
         raise DumpError("{}: not a LIGGGHTS dump: no 'ITEM: TIMESTEP' line".format(path))
     return starts
 
 
-def _parse_snapshot(lines, path):
-    """lines of one snapshot -> (kind, step, DataFrame)."""
+def _parse_body_strictly(body, names, path, step):
+    """Rows of numbers, every row with len(names) of them (the slow path, for its diagnoses)."""
+    lines = [l for l in body.decode(errors="replace").splitlines() if l.strip()]
     try:
-        step = int(lines[1])
-    except (IndexError, ValueError):
-        raise DumpError("{}: no timestep after 'ITEM: TIMESTEP'".format(path))
-    header = next((i for i, l in enumerate(lines) if l.startswith(("ITEM: ATOMS", "ITEM: ENTRIES"))), None)
-    if header is None:
-        raise DumpError("{} (step {}): no 'ITEM: ATOMS' or 'ITEM: ENTRIES' header with column names".format(path, step))
-    kind = PARTICLES if lines[header].startswith("ITEM: ATOMS") else CONTACTS
-    names = lines[header].split()[2:]
-    if not names:
-        raise DumpError("{} (step {}): the {} header names no columns".format(path, step, lines[header][:12]))
-    count_line = next((i for i, l in enumerate(lines) if l.startswith("ITEM: NUMBER OF")), None)
-    expected = int(lines[count_line + 1]) if count_line is not None else None
-    body = [l for l in lines[header + 1:] if l.strip()]
-    if expected is not None and len(body) != expected:
-        raise DumpError("{} (step {}): truncated: {} rows of {} announced".format(path, step, len(body), expected))
-    if not body:
-        return kind, step, pd.DataFrame(columns=names, dtype=float)
-    try:
-        data = np.array(" ".join(body).split(), dtype=float)
+        data = np.array(" ".join(lines).split(), dtype=float)
     except ValueError:
         raise DumpError("{} (step {}): a row holds text that is not a number".format(path, step))
-    if data.size != len(body) * len(names):
+    if data.size != len(lines) * len(names):
         raise DumpError("{} (step {}): rows do not all have the {} columns of the header".format(path, step, len(names)))
-    return kind, step, pd.DataFrame(data.reshape(len(body), len(names)), columns=names)
+    return pd.DataFrame(data.reshape(len(lines), len(names)), columns=names)
+
+
+def _parse_snapshot(data, path):
+    """bytes of one snapshot -> (kind, step, DataFrame). The rows go to pandas' C parser; a
+    snapshot it cannot read as numbers (or that it pads with NaN) is read again strictly for
+    a message that says what is wrong."""
+    head, rows_at, header_line, count_line = [], 0, None, None
+    while True:  # the ITEM: lines and their values, up to the column header
+        end = data.find(b"\n", rows_at)
+        line = data[rows_at:end if end >= 0 else len(data)].decode(errors="replace")
+        head.append(line)
+        rows_at = len(data) if end < 0 else end + 1
+        if line.startswith(("ITEM: ATOMS", "ITEM: ENTRIES")):
+            header_line = line
+            break
+        if line.startswith("ITEM: NUMBER OF"):
+            count_line = len(head)
+        if end < 0:
+            break
+    try:
+        step = int(head[1])
+    except (IndexError, ValueError):
+        raise DumpError("{}: no timestep after 'ITEM: TIMESTEP'".format(path))
+    if header_line is None:
+        raise DumpError("{} (step {}): no 'ITEM: ATOMS' or 'ITEM: ENTRIES' header with column names".format(path, step))
+    kind = PARTICLES if header_line.startswith("ITEM: ATOMS") else CONTACTS
+    names = header_line.split()[2:]
+    if not names:
+        raise DumpError("{} (step {}): the {} header names no columns".format(path, step, header_line[:12]))
+    body = data[rows_at:]
+    expected = int(head[count_line]) if count_line is not None and count_line < len(head) else None
+    n_rows = body.count(b"\n") + (0 if body.endswith(b"\n") or not body else 1)
+    if expected is not None and n_rows != expected:  # blank lines are no rows
+        n_rows = sum(1 for l in body.split(b"\n") if l.strip())
+    if expected is not None and n_rows != expected:
+        raise DumpError("{} (step {}): truncated: {} rows of {} announced".format(path, step, n_rows, expected))
+    if not body.strip():
+        return kind, step, pd.DataFrame(columns=names, dtype=float)
+    try:
+        frame = pd.read_csv(io.BytesIO(body), sep=r"\s+", header=None, names=names, index_col=False)
+        numeric = all(dtype.kind == "f" or dtype.kind == "i" for dtype in frame.dtypes)
+    except (ValueError, pd.errors.ParserError):
+        numeric = False
+    if not numeric or frame.isna().to_numpy().any():
+        frame = _parse_body_strictly(body, names, path, step)
+    return kind, step, frame.astype(float, copy=False)
 
 
 def _steps_in(path):
-    """The timesteps of a dump file, streamed (the index is built without holding the file)."""
-    steps, after_item = [], False
-    with open(path) as f:
-        for line in f:
-            if after_item:
-                try:
-                    steps.append(int(line))
-                except ValueError:
-                    raise DumpError("{}: no timestep after 'ITEM: TIMESTEP'".format(path))
-            after_item = line.startswith("ITEM: TIMESTEP")
-    if not steps:
-        raise DumpError("{}: not a LIGGGHTS dump: no 'ITEM: TIMESTEP' line".format(path))
+    """The timesteps of a dump file (a byte search for the ITEM: TIMESTEP lines)."""
+    with open(path, "rb") as f:
+        data = f.read()
+    steps = []
+    for at in _snapshot_starts(data, path):
+        line_end = data.find(b"\n", at)
+        value_end = data.find(b"\n", line_end + 1) if line_end >= 0 else -1
+        try:
+            steps.append(int(data[line_end + 1:value_end if value_end >= 0 else len(data)]))
+        except ValueError:
+            raise DumpError("{}: no timestep after 'ITEM: TIMESTEP'".format(path))
     return steps
 
 
 def iter_snapshots(path):
     """Yields (kind, step, frame) for each snapshot in a dump file."""
-    with open(path) as f:
-        lines = f.read().splitlines()
-    starts = _snapshot_starts(lines, path)
-    for a, b in zip(starts, starts[1:] + [len(lines)]):
-        yield _parse_snapshot(lines[a:b], path)
+    with open(path, "rb") as f:
+        data = f.read()
+    starts = _snapshot_starts(data, path)
+    for a, b in zip(starts, starts[1:] + [len(data)]):
+        yield _parse_snapshot(data[a:b], path)
 
 
 def read_dump(path):

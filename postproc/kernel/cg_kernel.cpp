@@ -41,28 +41,24 @@ struct Grid {
 constexpr int kMaxReach = 20;
 
 // exp(x) for the n values x[0..n), |x| < 700, to 2 ulp: 2^k e^f with |f| <= ln(2)/2 and e^f by its
-// Taylor polynomial of degree 13 (remainder < 1e-17). A loop without branches or calls, which the
-// compiler vectorizes: the Gaussian's four exponentials of a point cost about as much as one of libm.
+// Taylor polynomial of degree 13 (remainder < 1e-17), evaluated by Estrin's scheme (depth 5
+// instead of Horner's 13). A loop without branches or calls, which the compiler vectorizes.
 inline __attribute__((always_inline)) void exp_n(double *__restrict x, int n) {
     const double log2e = 1.4426950408889634, ln2_hi = 0.6931471805598903, ln2_lo = 5.497923018708371e-14;
+    // 1/k! for k = 0..13
+    const double c0 = 1.0, c1 = 1.0, c2 = 0.5, c3 = 1.0 / 6, c4 = 1.0 / 24, c5 = 1.0 / 120, c6 = 1.0 / 720,
+                 c7 = 1.0 / 5040, c8 = 1.0 / 40320, c9 = 1.0 / 362880, c10 = 1.0 / 3628800,
+                 c11 = 1.0 / 39916800, c12 = 1.0 / 479001600, c13 = 1.0 / 6227020800.0;
     for (int i = 0; i < n; ++i) {
         const double xi = std::min(std::max(x[i], -700.0), 700.0);
         const double k = std::floor(xi * log2e + 0.5);
         const double f = (xi - k * ln2_hi) - k * ln2_lo;
-        double p = 1.0 / 6227020800.0;  // 1/13!
-        p = p * f + 1.0 / 479001600.0;
-        p = p * f + 1.0 / 39916800.0;
-        p = p * f + 1.0 / 3628800.0;
-        p = p * f + 1.0 / 362880.0;
-        p = p * f + 1.0 / 40320.0;
-        p = p * f + 1.0 / 5040.0;
-        p = p * f + 1.0 / 720.0;
-        p = p * f + 1.0 / 120.0;
-        p = p * f + 1.0 / 24.0;
-        p = p * f + 1.0 / 6.0;
-        p = p * f + 0.5;
-        p = p * f + 1.0;
-        p = p * f + 1.0;
+        const double f2 = f * f, f4 = f2 * f2, f8 = f4 * f4;
+        const double p01 = c0 + c1 * f, p23 = c2 + c3 * f, p45 = c4 + c5 * f, p67 = c6 + c7 * f;
+        const double p89 = c8 + c9 * f, p1011 = c10 + c11 * f, p1213 = c12 + c13 * f;
+        const double q0 = p01 + p23 * f2, q1 = p45 + p67 * f2, q2 = p89 + p1011 * f2;
+        const double low = q0 + q1 * f4, high = q2 + p1213 * f4;
+        const double p = low + high * f8;
         const int64_t bits = (static_cast<int64_t>(k) + 1023) << 52;
         double scale;
         std::memcpy(&scale, &bits, sizeof scale);
@@ -88,21 +84,34 @@ struct Sector {
 // nodes within its cutoff with weights normalized to one per point (as grid.py does).
 // N = 0: the number of quantities is known at run time only.
 //
-// The smooth kernels evaluate every node of the point's footprint (2 reach + 1 squared) and keep
-// those with a weight, without a branch per node (a branch on the cutoff would be mispredicted
-// a third of the time): each node is written to the list and the list grows when its weight is
-// not zero. Only the nodes kept (about pi (cutoff / cell)^2) receive the N quantities.
+// A node's quantities as one vector of 8 lanes (AVX-512; two AVX2 or four SSE2 operations
+// elsewhere); unaligned access allowed.
+typedef double Lanes __attribute__((vector_size(64), aligned(8)));
+constexpr int kLanes = 8;
+
+// The smooth kernels deposit into a padded copy of the grid, each node a run of Lanes (8 or 16
+// doubles for the 6 or 13 quantities), with a margin around the grid as wide as a footprint.
+// A point's footprint, the rectangle of nodes that can be within the cutoff (3 x 3 to 4 x 4 for
+// a cutoff of 1.5 cells), then needs no test per node: nodes beyond the cutoff or off the grid
+// get weight zero (and still count in no normalization), and every node of the rectangle gets
+// one or two vector multiply-adds. fold() adds the copy's grid nodes to the output.
 class Footprint {
 public:
     Footprint(const Grid &g, int nv)
-        : g_(g), nv_(nv), weight_((2 * g.reach_i + 1) * (2 * g.reach_j + 1) + 1),
-          node_(weight_.size()), dz2_(2 * g.reach_j + 2), column_(2 * g.reach_j + 2), row_(2 * g.reach_i + 2) {
+        : g_(g), nv_(nv), stride_((nv + kLanes - 1) / kLanes * kLanes),
+          margin_(2 * std::max(g.reach_i, g.reach_j) + 3), rows_(g.nr + 2 * margin_), cols_(g.nz + 2 * margin_),
+          storage_(static_cast<size_t>(rows_) * cols_ * stride_ + kLanes, 0.0),
+          weight_((2 * g.reach_i + 3) * (2 * g.reach_j + 3)), dz2_(2 * g.reach_j + 3),
+          column_(2 * g.reach_j + 3), row_(2 * g.reach_i + 3) {
         // exp(-h^2 / (2 w^2)) of a column and a row spacing h, for the recurrences
         gauss_step_ = std::exp(g.gauss_factor * g.dz * g.dz);
         gauss_step_r_ = std::exp(g.gauss_factor * g.dr * g.dr);
+        // nodes on 64-byte boundaries: a node's vector never straddles two cache lines
+        const uintptr_t at = reinterpret_cast<uintptr_t>(storage_.data());
+        acc_ = storage_.data() + ((64 - at % 64) % 64) / sizeof(double);
     }
 
-    // out[k] = first * step_k-1 * ... with step_0 = step and step_k+1 = step_k * ratio, k < n
+    // out[k] = first * step_0 * ... * step_k-1, with step_k+1 = step_k * ratio, k < n
     static inline void recurrence(double *__restrict out, int n, double first, double step, double ratio) {
         for (int k = 0; k < n; ++k) {
             out[k] = first;
@@ -111,81 +120,127 @@ public:
         }
     }
 
+    // Where a point's footprint lies: its rectangle of nodes that can be within the cutoff (the
+    // disc's extent widened by a relative 1e-9; the test d2 <= cutoff^2 decides exactly, as
+    // grid.py's), and for the Gaussian the arguments of its two exponentials. Branch-free, so
+    // that a loop over points vectorizes. Returns false when no node is within reach.
+    struct Place {
+        int i_lo, n_rows, j_lo, n_cols;
+    };
+    inline bool place(double r, double z, Place &at, double *exp_r, double *exp_z) const {
+        const double cutoff = std::sqrt(g_.cutoff2) * (1.0 + 1e-9);
+        const double fi_lo = std::ceil((r - g_.r0 - cutoff) * g_.inv_dr - 0.5);
+        const double fi_hi = std::floor((r - g_.r0 + cutoff) * g_.inv_dr - 0.5);
+        const double fj_lo = std::ceil((z - g_.z0 - cutoff) * g_.inv_dz - 0.5);
+        const double fj_hi = std::floor((z - g_.z0 + cutoff) * g_.inv_dz - 0.5);
+        // off the grid by more than a footprint (or not a number): keeps the casts defined
+        const bool near = fi_hi >= 0.0 && fi_lo < g_.nr && fj_hi >= 0.0 && fj_lo < g_.nz && fi_hi >= fi_lo &&
+                          fj_hi >= fj_lo && fi_lo > -margin_ && fj_lo > -margin_;
+        at.i_lo = near ? static_cast<int>(fi_lo) : 0;
+        at.j_lo = near ? static_cast<int>(fj_lo) : 0;
+        at.n_rows = near ? static_cast<int>(fi_hi - fi_lo) + 1 : 0;
+        at.n_cols = near ? static_cast<int>(fj_hi - fj_lo) + 1 : 0;
+        // Gaussian: exp(-d^2 / 2w^2) of the rows and the columns by recurrences over the nodes,
+        // each relative to its first node (d_k = d_0 - k h: e_k+1 = e_k exp(2 g d_0 h) exp(g h^2)^(2k+1),
+        // e_0 = 1): factors common to all nodes cancel in the normalization, and the first node
+        // is within the cutoff, so no ratio exceeds exp(cutoff^2 / 2w^2) = exp(4.5).
+        const double dr0 = r - (g_.r0 + (at.i_lo + 0.5) * g_.dr), dz0 = z - (g_.z0 + (at.j_lo + 0.5) * g_.dz);
+        *exp_r = -2.0 * g_.gauss_factor * dr0 * g_.dr;
+        *exp_z = -2.0 * g_.gauss_factor * dz0 * g_.dz;
+        return near;
+    }
+
+    // One point: place, exponentials, spread.
     template <Kernel K, int N>
-    inline void add(double *out, double r, double z, const double *v) {
+    inline void add(double r, double z, const double *v) {
+        Place at;
+        double e[2];
+        if (!place(r, z, at, &e[0], &e[1])) return;
+        if (K == kGauss) exp_n(e, 2);
+        spread<K, N>(r, z, v, at, e[0], e[1]);
+    }
+
+    // The point's quantities v to the nodes of its footprint `at`; for the Gaussian, exp_r and
+    // exp_z are the exponentials of place()'s arguments.
+    template <Kernel K, int N>
+    inline void spread(double r, double z, const double *v, const Place &at, double exp_r, double exp_z) {
         // The grid's numbers as locals: for the compiler, stores to the scratch arrays could alias g_.
         const double r0 = g_.r0, z0 = g_.z0, dr_ = g_.dr, dz_ = g_.dz, cutoff2 = g_.cutoff2;
-        const double gauss_factor = g_.gauss_factor, inv_cutoff = g_.inv_cutoff;
-        const int nr = g_.nr, nz = g_.nz, reach_i = g_.reach_i, reach_j = g_.reach_j;
+        const double inv_cutoff = g_.inv_cutoff;
+        const int nr = g_.nr, nz = g_.nz;
         const int nv = N > 0 ? N : nv_;
-        const double fi = std::floor((r - r0) * g_.inv_dr), fj = std::floor((z - z0) * g_.inv_dz);
-        // far off the grid (or not a number): no node within reach; also keeps the casts defined
-        if (!(fi >= -1.0 - reach_i && fi <= nr + reach_i && fj >= -1.0 - reach_j && fj <= nz + reach_j)) return;
-        // The rows, and in each row the columns, of the nodes that can be within the cutoff: the
-        // disc's extent widened by a relative 1e-9 (the test d2 <= cutoff^2 below decides exactly).
-        const double cutoff = std::sqrt(cutoff2) * (1.0 + 1e-9);
-        const int i_lo = std::max(static_cast<int>(std::ceil((r - r0 - cutoff) * g_.inv_dr - 0.5)), 0);
-        const int i_hi = std::min(static_cast<int>(std::floor((r - r0 + cutoff) * g_.inv_dr - 0.5)), nr - 1);
-        const int j_lo = std::max(static_cast<int>(std::ceil((z - z0 - cutoff) * g_.inv_dz - 0.5)), 0);
-        const int j_hi = std::min(static_cast<int>(std::floor((z - z0 + cutoff) * g_.inv_dz - 0.5)), nz - 1);
-        if (i_hi < i_lo || j_hi < j_lo) return;
-        const int n_cols = j_hi - j_lo + 1;
+        const int i_lo = at.i_lo, j_lo = at.j_lo, n_rows = at.n_rows, n_cols = at.n_cols;
         double *__restrict dz2 = dz2_.data();
         double *__restrict col = column_.data();
-        double *__restrict weight = weight_.data();
-        int *__restrict node = node_.data();
-        for (int jj = 0; jj < n_cols; ++jj) {
-            const double dz = z - (z0 + (j_lo + jj + 0.5) * dz_);
-            dz2[jj] = dz * dz;
-        }
         double *__restrict row_factor = row_.data();
-        if (K == kGauss) {
-            // exp(-d^2 / 2w^2) for the rows and the columns by recurrences over the nodes
-            // (d = d0 - k h: e_k+1 = e_k exp(2 d0 h g) exp(g h^2)^(2k+1)): four exponentials a point
-            const double dr0 = r - (r0 + (i_lo + 0.5) * dr_), dz0 = z - (z0 + (j_lo + 0.5) * dz_);
-            double e[4] = {gauss_factor * (dr0 * dr0), -2.0 * gauss_factor * dr0 * dr_,
-                           gauss_factor * (dz0 * dz0), -2.0 * gauss_factor * dz0 * dz_};
-            exp_n(e, 4);
-            recurrence(row_factor, i_hi - i_lo + 1, e[0], e[1] * gauss_step_r_, gauss_step_r_ * gauss_step_r_);
-            recurrence(col, n_cols, e[2], e[3] * gauss_step_, gauss_step_ * gauss_step_);
+        double *__restrict weight = weight_.data();
+        for (int jj = 0; jj < n_cols; ++jj) {
+            const int j = j_lo + jj;
+            const double dz = z - (z0 + (j + 0.5) * dz_);
+            dz2[jj] = dz * dz;
+            col[jj] = (j >= 0 && j < nz) ? 1.0 : 0.0;  // nodes off the grid weigh nothing
         }
-        int count = 0;
+        if (K == kGauss) {
+            recurrence(row_factor, n_rows, 1.0, exp_r * gauss_step_r_, gauss_step_r_ * gauss_step_r_);
+            double gauss_col[2 * kMaxReach + 3];
+            recurrence(gauss_col, n_cols, 1.0, exp_z * gauss_step_, gauss_step_ * gauss_step_);
+            for (int jj = 0; jj < n_cols; ++jj) col[jj] *= gauss_col[jj];
+        }
         double norm = 0.0;
-        for (int i = i_lo; i <= i_hi; ++i) {
+        for (int ii = 0; ii < n_rows; ++ii) {
+            const int i = i_lo + ii;
             const double dr = r - (r0 + (i + 0.5) * dr_);
             const double dr2 = dr * dr;
-            const double gauss_r = K == kGauss ? row_factor[i - i_lo] : 0.0;
-            for (int jj = 0; jj < n_cols; ++jj) {
-                const double d2 = dr2 + dz2[jj];
-                double w;
-                if (K == kGauss) {
-                    w = d2 <= cutoff2 ? gauss_r * col[jj] : 0.0;
-                } else {  // Lucy: (1 + 3q)(1 - q)^3 with q = d / c, zero at q = 1 and beyond
-                    const double q = std::sqrt(std::min(d2, cutoff2)) * inv_cutoff;
+            const double on_grid = (i >= 0 && i < nr) ? 1.0 : 0.0;
+            double *__restrict w = weight + ii * n_cols;
+            if (K == kGauss) {
+                const double factor = on_grid * row_factor[ii];
+                for (int jj = 0; jj < n_cols; ++jj) w[jj] = dr2 + dz2[jj] <= cutoff2 ? factor * col[jj] : 0.0;
+            } else {  // Lucy: (1 + 3q)(1 - q)^3 with q = d / c, zero at q = 1 and beyond
+                for (int jj = 0; jj < n_cols; ++jj) {
+                    const double q = std::sqrt(std::min(dr2 + dz2[jj], cutoff2)) * inv_cutoff;
                     const double one_q = 1.0 - q;
-                    w = (1.0 + 3.0 * q) * (one_q * one_q * one_q);
+                    w[jj] = on_grid * col[jj] * ((1.0 + 3.0 * q) * (one_q * one_q * one_q));
                 }
-                weight[count] = w;
-                node[count] = i * nz + j_lo + jj;
-                norm += w;
-                count += w > 0.0;
             }
+            for (int jj = 0; jj < n_cols; ++jj) norm += w[jj];
         }
         if (!(norm > 0.0)) return;
         const double inv_norm = 1.0 / norm;
-        for (int n = 0; n < count; ++n) {
-            const double share = weight[n] * inv_norm;
-            double *__restrict cell = out + static_cast<long>(node[n]) * nv;
-            for (int k = 0; k < nv; ++k) cell[k] += v[k] * share;
+        constexpr int kVectors = N > 0 ? (N + kLanes - 1) / kLanes : 0;
+        const int vectors = kVectors > 0 ? kVectors : stride_ / kLanes;
+        Lanes quantities[4];  // up to 32 quantities through this path
+        double padded[4 * kLanes] = {0.0};
+        for (int k = 0; k < nv; ++k) padded[k] = v[k];
+        std::memcpy(quantities, padded, sizeof(Lanes) * vectors);
+        for (int ii = 0; ii < n_rows; ++ii) {
+            double *node = acc_ + (static_cast<size_t>(i_lo + ii + margin_) * cols_ + (j_lo + margin_)) * stride_;
+            const double *w = weight + ii * n_cols;
+            for (int jj = 0; jj < n_cols; ++jj, node += stride_) {
+                const double share = w[jj] * inv_norm;
+                Lanes *lanes = reinterpret_cast<Lanes *>(node);
+                for (int q = 0; q < vectors; ++q) lanes[q] += quantities[q] * share;
+            }
         }
     }
 
+    // Adds what was deposited on the grid's nodes to out (nr x nz x nv).
+    void fold(double *out) const {
+        for (int i = 0; i < g_.nr; ++i)
+            for (int j = 0; j < g_.nz; ++j) {
+                const double *node = acc_ + (static_cast<size_t>(i + margin_) * cols_ + (j + margin_)) * stride_;
+                double *cell = out + (static_cast<size_t>(i) * g_.nz + j) * nv_;
+                for (int k = 0; k < nv_; ++k) cell[k] += node[k];
+            }
+    }
+
+    static constexpr int kMaxQuantities = 4 * kLanes;
+
 private:
     const Grid &g_;
-    int nv_;
-    std::vector<double> weight_;
-    std::vector<int> node_;
-    std::vector<double> dz2_, column_, row_;
+    int nv_, stride_, margin_, rows_, cols_;
+    std::vector<double> storage_, weight_, dz2_, column_, row_;
+    double *acc_;
     double gauss_step_, gauss_step_r_;
 };
 
@@ -199,23 +254,35 @@ inline void add_to_bin(const Grid &g, double *out, double r, double z, const dou
     for (int k = 0; k < nv; ++k) cell[k] += v[k];
 }
 
-// One deposition (a call from Python): bins straight to their cell, smooth kernels by a Footprint.
+// One deposition (a call from Python): bins straight to their cell, smooth kernels by a
+// Footprint, added to the output when the deposition ends.
 template <Kernel K, int N>
 class Deposit {
 public:
-    Deposit(const Grid &g, double *out, int nv) : g_(g), out_(out), nv_(nv), footprint_(g, nv) {}
+    Deposit(const Grid &g, double *out, int nv) : g_(g), out_(out), nv_(nv) {
+        if (K != kBins) {
+            if (nv > Footprint::kMaxQuantities)
+                throw std::invalid_argument("cg_kernel: at most " + std::to_string(Footprint::kMaxQuantities) +
+                                            " quantities per point with a smooth kernel");
+            footprint_.reset(new Footprint(g, nv));
+        }
+    }
+    ~Deposit() {
+        if (footprint_) footprint_->fold(out_);
+    }
+    Footprint &footprint() { return *footprint_; }
     inline void operator()(double r, double z, const double *v) {
         if (K == kBins)
             add_to_bin<N>(g_, out_, r, z, v, nv_);
         else
-            footprint_.template add<K, N>(out_, r, z, v);
+            footprint_->template add<K, N>(r, z, v);
     }
 
 private:
     const Grid &g_;
     double *out_;
     int nv_;
-    Footprint footprint_;
+    std::unique_ptr<Footprint> footprint_;
 };
 
 Grid make_grid(double r0, double z0, double dr, double dz, int nr, int nz, int kernel, double width,
@@ -235,6 +302,8 @@ Grid make_grid(double r0, double z0, double dr, double dz, int nr, int nz, int k
     if (g.reach_i > kMaxReach || g.reach_j > kMaxReach)
         throw std::invalid_argument("cg_kernel: kernel cutoff spans more than " + std::to_string(kMaxReach) +
                                     " cells; use a coarser grid or a smaller width");
+    if (g.kernel != kBins && !(width >= std::min(dr, dz) / 50))
+        throw std::invalid_argument("cg_kernel: kernel width below 1/50 of a cell: use bins");
     g.gauss_factor = g.kernel == kGauss ? -0.5 / (width * width) : 0.0;
     g.inv_cutoff = cutoff > 0 ? 1.0 / cutoff : 0.0;
     return g;
@@ -303,6 +372,53 @@ void branches_loop(const Grid &g, const Sector &sector, const BranchPoints &bp, 
     }
 }
 
+// The smooth kernels, a contact at a time: its points' geometry and quantities, their
+// footprints and the Gaussian's exponentials in loops over the points (vectorized), then the
+// points spread one by one.
+template <Kernel K>
+void smooth_branches_loop(const Grid &g, const Sector &sector, const BranchPoints &bp, double *sums, long n,
+                          const double *s, const double *e, const double *f) {
+    Deposit<K, 6> deposit(g, sums, 6);
+    Footprint &footprint = deposit.footprint();
+    const int m = bp.count;
+    double px[64], py_[64], R[64], Z[64], V[64][6], E[128];
+    Footprint::Place at[64];
+    bool keep[64];
+    for (long c = 0; c < n; ++c) {
+        const double sx = s[3 * c], sy = s[3 * c + 1], sz = s[3 * c + 2];
+        const double bx = e[3 * c] - sx, by = e[3 * c + 1] - sy, bz = e[3 * c + 2] - sz;
+        const double fx = f[3 * c] * bp.share, fy = f[3 * c + 1] * bp.share, fz = f[3 * c + 2] * bp.share;
+        const double zz = fz * bz;  // the z-z component is the same at every point
+        for (int k = 0; k < m; ++k) {
+            const double t = bp.fraction[k];
+            px[k] = sx + t * bx;
+            py_[k] = sy + t * by;
+            Z[k] = sz + t * bz;
+            const double r = std::sqrt(px[k] * px[k] + py_[k] * py_[k]);
+            const double inv_r = 1.0 / r;
+            const double cs = px[k] * inv_r, sn = py_[k] * inv_r;
+            const double fr = fx * cs + fy * sn, fp = fy * cs - fx * sn;
+            const double lr = bx * cs + by * sn, lp = by * cs - bx * sn;
+            R[k] = r;
+            V[k][0] = fr * lr;
+            V[k][1] = fp * lp;
+            V[k][2] = zz;
+            V[k][3] = 0.5 * (fr * lp + fp * lr);
+            V[k][4] = 0.5 * (fr * bz + fz * lr);
+            V[k][5] = 0.5 * (fp * bz + fz * lp);
+        }
+        for (int k = 0; k < m; ++k) keep[k] = footprint.place(R[k], Z[k], at[k], &E[k], &E[64 + k]);
+        if (!sector.all)
+            for (int k = 0; k < m; ++k) keep[k] = keep[k] && sector.contains(px[k], py_[k]);
+        if (K == kGauss) {
+            exp_n(E, m);
+            exp_n(E + 64, m);
+        }
+        for (int k = 0; k < m; ++k)
+            if (keep[k]) footprint.spread<K, 6>(R[k], Z[k], V[k], at[k], E[k], E[64 + k]);
+    }
+}
+
 // Contact branches: force on the grain at `end`, branch from `start` to `end`; each branch's
 // f (x) l, in cylindrical components at the point, shared among `points` points along it.
 void deposit_branches(Array out, Array start, Array end, Array force, double r0, double z0, double dr,
@@ -319,8 +435,8 @@ void deposit_branches(Array out, Array start, Array end, Array force, double r0,
     py::gil_scoped_release release;
     switch (g.kernel) {
     case kBins: branches_loop<kBins>(g, sector, bp, sums, n, s, e, f); break;
-    case kGauss: branches_loop<kGauss>(g, sector, bp, sums, n, s, e, f); break;
-    case kLucy: branches_loop<kLucy>(g, sector, bp, sums, n, s, e, f); break;
+    case kGauss: smooth_branches_loop<kGauss>(g, sector, bp, sums, n, s, e, f); break;
+    case kLucy: smooth_branches_loop<kLucy>(g, sector, bp, sums, n, s, e, f); break;
     }
 }
 

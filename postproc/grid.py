@@ -53,6 +53,9 @@ class Grid:
         if kernel != "bins" and max(self.cutoff / dr, self.cutoff / dz) > 20:
             raise ValueError("kernel cutoff {:.3g} m spans more than 20 cells of {:.3g} x {:.3g} m: use a "
                              "coarser grid or a smaller width".format(self.cutoff, dr, dz))
+        if kernel != "bins" and self.width < min(dr, dz) / 50:
+            raise ValueError("kernel width {:.3g} m is below 1/50 of a cell ({:.3g} x {:.3g} m): use bins".format(
+                self.width, dr, dz))
         self.shape = (len(self.r), len(self.z))
         r2 = self.r_edges[1:] ** 2 - self.r_edges[:-1] ** 2
         self.volume = np.outer(0.5 * sweep * r2, np.diff(self.z_edges))  # per node [m^3]
@@ -85,8 +88,9 @@ class Grid:
         return self.deposit_numpy(r, z, values, out)
 
     def deposit_numpy(self, r, z, values, out):
-        i0 = np.floor((r - self.r_edges[0]) / self.dr).astype(int)
-        j0 = np.floor((z - self.z_edges[0]) / self.dz).astype(int)
+        with np.errstate(invalid="ignore"):  # a NaN position casts to an index off the grid
+            i0 = np.floor((r - self.r_edges[0]) / self.dr).astype(int)
+            j0 = np.floor((z - self.z_edges[0]) / self.dz).astype(int)
         if self.kernel == "bins":
             self._add(out, i0, j0, values, np.ones(len(r)))
             return out

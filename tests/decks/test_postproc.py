@@ -95,13 +95,14 @@ def test_erf_profile_is_recovered(tmp_path):
     assert np.abs(band["W"] - w).max() < 0.1 * 2.5e-3
 
 
-@pytest.mark.parametrize("kernel", ["bins", "gauss"])
-def test_mass_is_conserved(kernel):
+@pytest.mark.parametrize("backend", ["numpy", "compiled"])
+@pytest.mark.parametrize("kernel", ["bins", "gauss", "lucy"])
+def test_mass_is_conserved(kernel, backend):
     g = grid.Grid(GEOMETRY["R_i"], GEOMETRY["R_o"], 1.5 * GEOMETRY["H"], 2.5e-3, 2.5e-3, kernel=kernel,
-                  width=1.5e-3)
+                  width=1.2e-3, backend=backend)
     cg = fields.CoarseGrainer(g)
     frame = grains(5000, 4, lambda x, y, z: (0 * x, 0 * x, 0 * x))
-    # keep the centres 3 widths inside the grid so that no kernel weight is cut off
+    # keep the centres a cutoff (3.35 widths for Lucy) inside the grid: no kernel weight is cut off
     r = np.hypot(frame["x"], frame["y"])
     frame = frame[(r > GEOMETRY["R_i"] + 5e-3) & (r < GEOMETRY["R_o"] - 5e-3) & (frame["z"] > 5e-3)]
     cg.add_particles(frame)

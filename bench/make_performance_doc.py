@@ -27,9 +27,13 @@ STUDIES = [
     ("scene_fidelity", "3c. Scene size against fidelity", "scene_fidelity.csv", None, "scene_fidelity.png"),
     ("postproc_throughput", "4. Post-processing throughput", "postproc_throughput.csv", None,
      "postproc_throughput.png"),
+    ("postproc_reading", "4b. Post-processing: text dumps, read and end to end", "postproc_reading.csv", None, None),
     ("wall_range_cost", "5. Dry walls and the bond range: neighbour lists and cost", "wall_range_cost.csv", None,
      "wall_range_cost.png"),
     ("event_correction_cost", "6. What the event correction costs", "event_correction_cost.csv", None, None),
+    ("cg_width_study", "7. Coarse-graining width: the plateau", "cg_width_study.csv",
+     ["kernel", "width_per_d", "spacing_m", "R_c_0.25H", "R_c_0.50H", "R_c_0.75H", "W_0.25H", "W_0.50H", "W_0.75H",
+      "mu_m", "mu_m_err", "c", "c_err", "n_cells", "solid_fraction_bulk"], "cg_width_study.png"),
 ]
 
 

@@ -21,7 +21,7 @@ def shear_band(fields, geometry, f_rot, min_cells=4):
         if len(layer) < min_cells:
             continue
         try:
-            p, cov = curve_fit(erf_profile, layer["r"], layer["omega"] / omega_wall,
+            p, cov = curve_fit(erf_profile, layer["r"].to_numpy(), layer["omega"].to_numpy() / omega_wall,
                                p0=(geometry["R_s"], 0.1 * (geometry["R_o"] - geometry["R_i"])),
                                bounds=([geometry["R_i"], 1e-5], [geometry["R_o"], geometry["R_o"]]))
         except (RuntimeError, ValueError):

@@ -83,7 +83,7 @@ def _parse_snapshot(data, path):
         n_rows = sum(1 for l in body.split(b"\n") if l.strip())
     if expected is not None and n_rows != expected:
         raise DumpError("{} (step {}): truncated: {} rows of {} announced".format(path, step, n_rows, expected))
-    if not body.strip():
+    if n_rows == 0 or (len(body) < 256 and not body.strip()):  # (no copy of a large body)
         return kind, step, pd.DataFrame(columns=names, dtype=float)
     try:
         frame = pd.read_csv(io.BytesIO(body), sep=r"\s+", header=None, names=names, index_col=False)

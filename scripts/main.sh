@@ -34,8 +34,12 @@ cat > "$root/runs/summary.md" <<SUMMARY
 - Verification of the cohesion styles: runs/verify/summary.md, runs/verify/force_curves.png,
   runs/verify/collision_energy.png
 - Split-bottom ${scene} scene, model ${model}, ${np} MPI ranks: ${out#$root/}/ (dumps, run_info.json),
-  coarse-grained: runs/post/${scene}_${model}/ (fields.csv, summary.json, fields.png,
-  shear_band.png, yield_locus.png, force_overlap.png)
+  coarse-grained: runs/post/${scene}_${model}/ (fields.csv, fields.vtr for ParaView, summary.json,
+  fields.png, shear_band.png, yield_locus.png, force_overlap.png)
+
+## Split-bottom ${scene} scene, model ${model}: headline results
+
+$(sed '1s/^# /### /' "$root/runs/post/${scene}_${model}/summary.md")
 
 $(sed -n '1,20p' "$root/runs/verify/summary.md")
 SUMMARY

@@ -101,8 +101,10 @@ public:
         : g_(g), nv_(nv), stride_((nv + kLanes - 1) / kLanes * kLanes),
           margin_(2 * std::max(g.reach_i, g.reach_j) + 3), rows_(g.nr + 2 * margin_), cols_(g.nz + 2 * margin_),
           storage_(static_cast<size_t>(rows_) * cols_ * stride_ + kLanes, 0.0),
-          weight_((2 * g.reach_i + 3) * (2 * g.reach_j + 3)), dz2_(2 * g.reach_j + 3),
-          column_(2 * g.reach_j + 3), row_(2 * g.reach_i + 3) {
+          weight_((2 * g.reach_i + 3) * std::max(2 * g.reach_j + 3, 8)), dz2_(std::max(2 * g.reach_j + 3, 8)),
+          column_(std::max(2 * g.reach_j + 3, 8)), row_(2 * g.reach_i + 3) {
+        // the widest footprint, in columns: the cutoff's extent (widened as in place()) plus one
+        max_cols_ = static_cast<int>(std::floor(2.0 * std::sqrt(g.cutoff2) * (1.0 + 1e-9) * g.inv_dz)) + 1;
         // exp(-h^2 / (2 w^2)) of a column and a row spacing h, for the recurrences
         gauss_step_ = std::exp(g.gauss_factor * g.dz * g.dz);
         gauss_step_r_ = std::exp(g.gauss_factor * g.dr * g.dr);
@@ -162,7 +164,9 @@ public:
 
     // The point's quantities v to the nodes of its footprint `at`; for the Gaussian, exp_r and
     // exp_z are the exponentials of place()'s arguments.
-    template <Kernel K, int N>
+    // C > 0: the footprint's rows are taken C columns wide (columns past its own get weight
+    // zero), a loop the compiler unrolls and vectorizes; C = 0: as wide as the footprint.
+    template <Kernel K, int N, int C = 0>
     inline void spread(double r, double z, const double *v, const Place &at, double exp_r, double exp_z) {
         // The grid's numbers as locals: for the compiler, stores to the scratch arrays could alias g_.
         const double r0 = g_.r0, z0 = g_.z0, dr_ = g_.dr, dz_ = g_.dz, cutoff2 = g_.cutoff2;
@@ -170,21 +174,22 @@ public:
         const int nr = g_.nr, nz = g_.nz;
         const int nv = N > 0 ? N : nv_;
         const int i_lo = at.i_lo, j_lo = at.j_lo, n_rows = at.n_rows, n_cols = at.n_cols;
+        const int nc = C > 0 ? C : n_cols;
         double *__restrict dz2 = dz2_.data();
         double *__restrict col = column_.data();
         double *__restrict row_factor = row_.data();
         double *__restrict weight = weight_.data();
-        for (int jj = 0; jj < n_cols; ++jj) {
+        for (int jj = 0; jj < nc; ++jj) {
             const int j = j_lo + jj;
             const double dz = z - (z0 + (j + 0.5) * dz_);
             dz2[jj] = dz * dz;
-            col[jj] = (j >= 0 && j < nz) ? 1.0 : 0.0;  // nodes off the grid weigh nothing
+            col[jj] = (jj < n_cols && j >= 0 && j < nz) ? 1.0 : 0.0;  // nodes off the grid weigh nothing
         }
         if (K == kGauss) {
             recurrence(row_factor, n_rows, 1.0, exp_r * gauss_step_r_, gauss_step_r_ * gauss_step_r_);
             double gauss_col[2 * kMaxReach + 3];
-            recurrence(gauss_col, n_cols, 1.0, exp_z * gauss_step_, gauss_step_ * gauss_step_);
-            for (int jj = 0; jj < n_cols; ++jj) col[jj] *= gauss_col[jj];
+            recurrence(gauss_col, nc, 1.0, exp_z * gauss_step_, gauss_step_ * gauss_step_);
+            for (int jj = 0; jj < nc; ++jj) col[jj] *= gauss_col[jj];
         }
         double norm = 0.0;
         for (int ii = 0; ii < n_rows; ++ii) {
@@ -192,18 +197,20 @@ public:
             const double dr = r - (r0 + (i + 0.5) * dr_);
             const double dr2 = dr * dr;
             const double on_grid = (i >= 0 && i < nr) ? 1.0 : 0.0;
-            double *__restrict w = weight + ii * n_cols;
+            double *__restrict w = weight + ii * nc;
             if (K == kGauss) {
                 const double factor = on_grid * row_factor[ii];
-                for (int jj = 0; jj < n_cols; ++jj) w[jj] = dr2 + dz2[jj] <= cutoff2 ? factor * col[jj] : 0.0;
+                for (int jj = 0; jj < nc; ++jj) w[jj] = dr2 + dz2[jj] <= cutoff2 ? factor * col[jj] : 0.0;
             } else {  // Lucy: (1 + 3q)(1 - q)^3 with q = d / c, zero at q = 1 and beyond
-                for (int jj = 0; jj < n_cols; ++jj) {
+                for (int jj = 0; jj < nc; ++jj) {
                     const double q = std::sqrt(std::min(dr2 + dz2[jj], cutoff2)) * inv_cutoff;
                     const double one_q = 1.0 - q;
                     w[jj] = on_grid * col[jj] * ((1.0 + 3.0 * q) * (one_q * one_q * one_q));
                 }
             }
-            for (int jj = 0; jj < n_cols; ++jj) norm += w[jj];
+            double row_sum = 0.0;
+            for (int jj = 0; jj < nc; ++jj) row_sum += w[jj];
+            norm += row_sum;
         }
         if (!(norm > 0.0)) return;
         const double inv_norm = 1.0 / norm;
@@ -215,8 +222,8 @@ public:
         std::memcpy(quantities, padded, sizeof(Lanes) * vectors);
         for (int ii = 0; ii < n_rows; ++ii) {
             double *node = acc_ + (static_cast<size_t>(i_lo + ii + margin_) * cols_ + (j_lo + margin_)) * stride_;
-            const double *w = weight + ii * n_cols;
-            for (int jj = 0; jj < n_cols; ++jj, node += stride_) {
+            const double *w = weight + ii * nc;
+            for (int jj = 0; jj < nc; ++jj, node += stride_) {
                 const double share = w[jj] * inv_norm;
                 Lanes *lanes = reinterpret_cast<Lanes *>(node);
                 for (int q = 0; q < vectors; ++q) lanes[q] += quantities[q] * share;
@@ -235,11 +242,13 @@ public:
     }
 
     static constexpr int kMaxQuantities = 4 * kLanes;
+    int max_cols() const { return max_cols_; }
 
 private:
     const Grid &g_;
     int nv_, stride_, margin_, rows_, cols_;
     std::vector<double> storage_, weight_, dz2_, column_, row_;
+    int max_cols_;
     double *acc_;
     double gauss_step_, gauss_step_r_;
 };
@@ -347,32 +356,63 @@ struct BranchPoints {
     }
 };
 
-template <Kernel K>
-void branches_loop(const Grid &g, const Sector &sector, const BranchPoints &bp, double *sums, long n,
-                   const double *s, const double *e, const double *f) {
-    Deposit<K, 6> deposit(g, sums, 6);
-    for (long c = 0; c < n; ++c) {
-        const double sx = s[3 * c], sy = s[3 * c + 1], sz = s[3 * c + 2];
-        const double bx = e[3 * c] - sx, by = e[3 * c + 1] - sy, bz = e[3 * c + 2] - sz;
-        const double fx = f[3 * c] * bp.share, fy = f[3 * c + 1] * bp.share, fz = f[3 * c + 2] * bp.share;
+// The points of one contact's branch: positions, radii and the 6 components of f (x) l / points
+// in cylindrical components at each point. A loop over the points without branches, which the
+// compiler vectorizes across them.
+struct BranchBatch {
+    double px[64], py[64], r[64], z[64], v[64][6];
+    inline void compute(const BranchPoints &bp, const double *s, const double *e, const double *f) {
+        const double sx = s[0], sy = s[1], sz = s[2];
+        const double bx = e[0] - sx, by = e[1] - sy, bz = e[2] - sz;
+        const double fx = f[0] * bp.share, fy = f[1] * bp.share, fz = f[2] * bp.share;
         const double zz = fz * bz;  // the z-z component is the same at every point
         for (int k = 0; k < bp.count; ++k) {
             const double t = bp.fraction[k];
-            const double px = sx + t * bx, py_ = sy + t * by, pz = sz + t * bz;
-            if (!sector.contains(px, py_)) continue;
-            const double r = std::sqrt(px * px + py_ * py_);
-            const double inv_r = 1.0 / r;
-            const double cs = px * inv_r, sn = py_ * inv_r;
+            px[k] = sx + t * bx;
+            py[k] = sy + t * by;
+            z[k] = sz + t * bz;
+            const double rk = std::sqrt(px[k] * px[k] + py[k] * py[k]);
+            const double inv_r = 1.0 / rk;
+            const double cs = px[k] * inv_r, sn = py[k] * inv_r;
             const double fr = fx * cs + fy * sn, fp = fy * cs - fx * sn;
             const double lr = bx * cs + by * sn, lp = by * cs - bx * sn;
-            const double v[6] = {fr * lr, fp * lp, zz, 0.5 * (fr * lp + fp * lr), 0.5 * (fr * bz + fz * lr),
-                                 0.5 * (fp * bz + fz * lp)};
-            deposit(r, pz, v);
+            r[k] = rk;
+            v[k][0] = fr * lr;
+            v[k][1] = fp * lp;
+            v[k][2] = zz;
+            v[k][3] = 0.5 * (fr * lp + fp * lr);
+            v[k][4] = 0.5 * (fr * bz + fz * lr);
+            v[k][5] = 0.5 * (fp * bz + fz * lp);
+        }
+    }
+};
+
+// Bins, a contact at a time: the points' cells in a vectorized loop, then the sums.
+void bins_branches_loop(const Grid &g, const Sector &sector, const BranchPoints &bp, double *sums, long n,
+                        const double *s, const double *e, const double *f) {
+    BranchBatch batch;
+    long cell[64];
+    const int m = bp.count, nr = g.nr, nz = g.nz;
+    const double r0 = g.r0, z0 = g.z0, inv_dr = g.inv_dr, inv_dz = g.inv_dz;
+    for (long c = 0; c < n; ++c) {
+        batch.compute(bp, s + 3 * c, e + 3 * c, f + 3 * c);
+        for (int k = 0; k < m; ++k) {
+            const double fi = std::floor((batch.r[k] - r0) * inv_dr), fj = std::floor((batch.z[k] - z0) * inv_dz);
+            const bool on_grid = fi >= 0.0 && fi < nr && fj >= 0.0 && fj < nz;  // false for NaN too
+            cell[k] = on_grid ? static_cast<long>(fi) * nz + static_cast<long>(fj) : -1;
+        }
+        if (!sector.all)
+            for (int k = 0; k < m; ++k)
+                if (!sector.contains(batch.px[k], batch.py[k])) cell[k] = -1;
+        for (int k = 0; k < m; ++k) {
+            if (cell[k] < 0) continue;
+            double *out = sums + cell[k] * 6;
+            for (int q = 0; q < 6; ++q) out[q] += batch.v[k][q];
         }
     }
 }
 
-// The smooth kernels, a contact at a time: its points' geometry and quantities, their
+// The smooth kernels, a contact at a time: the points' geometry and quantities, their
 // footprints and the Gaussian's exponentials in loops over the points (vectorized), then the
 // points spread one by one.
 template <Kernel K>
@@ -381,41 +421,29 @@ void smooth_branches_loop(const Grid &g, const Sector &sector, const BranchPoint
     Deposit<K, 6> deposit(g, sums, 6);
     Footprint &footprint = deposit.footprint();
     const int m = bp.count;
-    double px[64], py_[64], R[64], Z[64], V[64][6], E[128];
+    BranchBatch batch;
+    double E[128];
     Footprint::Place at[64];
     bool keep[64];
     for (long c = 0; c < n; ++c) {
-        const double sx = s[3 * c], sy = s[3 * c + 1], sz = s[3 * c + 2];
-        const double bx = e[3 * c] - sx, by = e[3 * c + 1] - sy, bz = e[3 * c + 2] - sz;
-        const double fx = f[3 * c] * bp.share, fy = f[3 * c + 1] * bp.share, fz = f[3 * c + 2] * bp.share;
-        const double zz = fz * bz;  // the z-z component is the same at every point
-        for (int k = 0; k < m; ++k) {
-            const double t = bp.fraction[k];
-            px[k] = sx + t * bx;
-            py_[k] = sy + t * by;
-            Z[k] = sz + t * bz;
-            const double r = std::sqrt(px[k] * px[k] + py_[k] * py_[k]);
-            const double inv_r = 1.0 / r;
-            const double cs = px[k] * inv_r, sn = py_[k] * inv_r;
-            const double fr = fx * cs + fy * sn, fp = fy * cs - fx * sn;
-            const double lr = bx * cs + by * sn, lp = by * cs - bx * sn;
-            R[k] = r;
-            V[k][0] = fr * lr;
-            V[k][1] = fp * lp;
-            V[k][2] = zz;
-            V[k][3] = 0.5 * (fr * lp + fp * lr);
-            V[k][4] = 0.5 * (fr * bz + fz * lr);
-            V[k][5] = 0.5 * (fp * bz + fz * lp);
-        }
-        for (int k = 0; k < m; ++k) keep[k] = footprint.place(R[k], Z[k], at[k], &E[k], &E[64 + k]);
+        batch.compute(bp, s + 3 * c, e + 3 * c, f + 3 * c);
+        for (int k = 0; k < m; ++k) keep[k] = footprint.place(batch.r[k], batch.z[k], at[k], &E[k], &E[64 + k]);
         if (!sector.all)
-            for (int k = 0; k < m; ++k) keep[k] = keep[k] && sector.contains(px[k], py_[k]);
+            for (int k = 0; k < m; ++k) keep[k] = keep[k] && sector.contains(batch.px[k], batch.py[k]);
         if (K == kGauss) {
             exp_n(E, m);
             exp_n(E + 64, m);
         }
-        for (int k = 0; k < m; ++k)
-            if (keep[k]) footprint.spread<K, 6>(R[k], Z[k], V[k], at[k], E[k], E[64 + k]);
+        const int width = footprint.max_cols();
+        for (int k = 0; k < m; ++k) {
+            if (!keep[k]) continue;
+            if (width <= 4)  // the cutoffs up to 1.5 cells: the paper's grid with the default width
+                footprint.spread<K, 6, 4>(batch.r[k], batch.z[k], batch.v[k], at[k], E[k], E[64 + k]);
+            else if (width <= 8)
+                footprint.spread<K, 6, 8>(batch.r[k], batch.z[k], batch.v[k], at[k], E[k], E[64 + k]);
+            else
+                footprint.spread<K, 6>(batch.r[k], batch.z[k], batch.v[k], at[k], E[k], E[64 + k]);
+        }
     }
 }
 
@@ -434,7 +462,7 @@ void deposit_branches(Array out, Array start, Array end, Array force, double r0,
     const double *f = checked_rows(force, n, 3, "force");
     py::gil_scoped_release release;
     switch (g.kernel) {
-    case kBins: branches_loop<kBins>(g, sector, bp, sums, n, s, e, f); break;
+    case kBins: bins_branches_loop(g, sector, bp, sums, n, s, e, f); break;
     case kGauss: smooth_branches_loop<kGauss>(g, sector, bp, sums, n, s, e, f); break;
     case kLucy: smooth_branches_loop<kLucy>(g, sector, bp, sums, n, s, e, f); break;
     }

@@ -8,7 +8,7 @@ end on text dumps, and what the paper's scene would take.
 1. Deposition: synthetic contacts and grains of the paper's cell (full ring, 8 points per
    branch, grid 2.5 mm, width 1.25 mm), contacts per snapshot from 1e4 to 1e6 (numpy up to
    3e5); the rounds interleave all cases and each case keeps its best round (this VM's speed
-   varies by +-20% from one second to the next).
+   varies by +-20% from one second to the next); the median of the rounds is kept too.
 2. Text dumps of a quarter of the paper's scene (37,000 grains, 111,000 pair contacts, 11,000
    wall contacts, LIGGGHTS' %g format, 3 snapshots): pandas.read_csv alone (the bound), postproc's
    reader, and postproc end to end (read + deposit + fields) with each kernel.
@@ -68,7 +68,7 @@ def deposition(rounds):
     data = {n: synthetic(n, n // 3) for n in sizes}
     cases = [(b, k, n) for b in ("compiled", "numpy") for k in ("bins", "gauss", "lucy") for n in sizes
              if b == "compiled" or n <= 300000]
-    best = {}
+    times = {case: [] for case in cases}
     for round_ in range(rounds):
         for backend, kernel, n in cases:
             g = grid.Grid(GEOMETRY["R_i"], GEOMETRY["R_o"], 1.5 * GEOMETRY["H"], 2.5e-3, 2.5e-3,
@@ -76,13 +76,14 @@ def deposition(rounds):
             contacts, particles = data[n]
             cg = fields.CoarseGrainer(g)
             t_c, t_p = timed(lambda: cg.add_pair_contacts(contacts)), timed(lambda: cg.add_particles(particles))
-            old = best.get((backend, kernel, n), (np.inf, np.inf))
-            best[(backend, kernel, n)] = (min(old[0], t_c), min(old[1], t_p))
+            times[(backend, kernel, n)].append((t_c, t_p))
         print("deposition: round {}/{} done".format(round_ + 1, rounds), flush=True)
     rows = []
-    for (backend, kernel, n), (t_c, t_p) in best.items():
-        rows.append({"backend": backend, "kernel": kernel, "contacts": n, "grains": n // 3, "t_contacts_s": t_c,
-                     "t_grains_s": t_p, "contacts_per_s": n / t_c, "grains_per_s": (n // 3) / t_p})
+    for (backend, kernel, n), t in times.items():
+        t_c, t_p = np.array(t).T
+        rows.append({"backend": backend, "kernel": kernel, "contacts": n, "grains": n // 3,
+                     "t_contacts_s": t_c.min(), "t_grains_s": t_p.min(), "contacts_per_s": n / t_c.min(),
+                     "contacts_per_s_median": n / np.median(t_c), "grains_per_s": (n // 3) / t_p.min()})
     return pd.DataFrame(rows).sort_values(["backend", "kernel", "contacts"]).reset_index(drop=True)
 
 
@@ -153,16 +154,20 @@ def reading(rounds):
             return lambda: cli.coarse_grain(directory, args)
         cases = [("pandas.read_csv alone", pandas_alone), ("postproc reader", postproc_reader)]
         cases += [("postproc end to end, " + k, end_to_end(k)) for k in ("bins", "gauss", "lucy")]
-        best = {}
+        times = {name: [] for name, _ in cases}
         for round_ in range(rounds):
             for name, func in cases:
-                best[name] = min(best.get(name, np.inf), timed(func))
+                times[name].append(timed(func))
             print("reading: round {}/{} done".format(round_ + 1, rounds), flush=True)
+    pandas_times = np.array(times["pandas.read_csv alone"])
     for name, _ in cases:
+        t = np.array(times[name])
         rows.append({"case": name, "snapshots": snapshots, "rows_per_snapshot": rows_per_snapshot,
-                     "contacts_per_snapshot": contacts_per_snapshot, "t_s": best[name],
-                     "rows_per_s": snapshots * rows_per_snapshot / best[name],
-                     "vs_pandas": best[name] / best["pandas.read_csv alone"]})
+                     "contacts_per_snapshot": contacts_per_snapshot, "t_s": t.min(), "t_s_median": np.median(t),
+                     "rows_per_s": snapshots * rows_per_snapshot / t.min(),
+                     "vs_pandas": t.min() / pandas_times.min(),
+                     # the same round's pandas time: the machine's speed drifts between rounds
+                     "vs_pandas_median_of_rounds": float(np.median(t / pandas_times))})
     return pd.DataFrame(rows)
 
 
@@ -175,7 +180,7 @@ def plot(table, path):
     for (backend, kernel), part in table.groupby(["backend", "kernel"]):
         ax.loglog(part["contacts"], part["contacts_per_s"], "o-" if backend == "compiled" else "s--",
                   color=colours[kernel], label="{} {}".format(backend, kernel))
-    for goal, text in ((1e7, "goal, bins: 1e7/s"), (2e6, "goal, smooth kernels: 2e6/s")):
+    for goal, text in ((1e7, "goal, bins: 1e7/s"), (2e6, "goal, Gaussian: 2e6/s")):
         ax.axhline(goal, color="k", ls=":", lw=1)
         ax.text(1.1e4, goal * 1.08, text, fontsize=8)
     ax.set_xlabel("contacts per snapshot")
@@ -202,14 +207,16 @@ def main(argv=None):
     numpy_big = table[(table["backend"] == "numpy") & (table["contacts"] == 300000)].set_index("kernel")
     for kernel in ("bins", "gauss", "lucy"):
         c = big[big["backend"] == "compiled"].loc[kernel]
-        print("{:5s}: compiled {:.3g} contacts/s, {:.3g} grains/s; numpy (3e5) {:.3g} contacts/s -> {:.0f}x".format(
-            kernel, c["contacts_per_s"], c["grains_per_s"], numpy_big.loc[kernel, "contacts_per_s"],
-            c["contacts_per_s"] / numpy_big.loc[kernel, "contacts_per_s"]))
+        print("{:5s}: compiled {:.3g} contacts/s (median {:.3g}), {:.3g} grains/s; numpy (3e5) {:.3g} contacts/s "
+              "-> {:.0f}x".format(kernel, c["contacts_per_s"], c["contacts_per_s_median"], c["grains_per_s"],
+                                  numpy_big.loc[kernel, "contacts_per_s"],
+                                  c["contacts_per_s"] / numpy_big.loc[kernel, "contacts_per_s"]))
     dumps = reading(args.rounds)
     dumps.to_csv(os.path.join(args.out, "postproc_reading.csv"), index=False)
     for _, row in dumps.iterrows():
-        print("{:32s} {:.2f} s, {:.3g} rows/s, {:.2f} x pandas alone".format(
-            row["case"], row["t_s"], row["rows_per_s"], row["vs_pandas"]))
+        print("{:32s} {:.2f} s (median {:.2f}), {:.3g} rows/s, {:.2f} x pandas alone (median of rounds "
+              "{:.2f})".format(row["case"], row["t_s"], row["t_s_median"], row["rows_per_s"], row["vs_pandas"],
+                               row["vs_pandas_median_of_rounds"]))
     # the paper's full ring: 13 snapshots of 150,000 grains and 450,000 contacts
     read_rate = dumps.set_index("case").loc["postproc reader", "rows_per_s"]
     for kernel in ("bins", "gauss"):

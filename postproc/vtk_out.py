@@ -30,6 +30,13 @@ def _add(vtk_data, numpy_support, name, values):
     vtk_data.GetCellData().AddArray(array)
 
 
+def _write(writer, data, path):
+    writer.SetFileName(path)
+    writer.SetInputData(data)
+    if not writer.Write():
+        raise SystemExit("postproc: could not write {}".format(path))
+
+
 def write_rz(fields, grid, path):
     """fields (the DataFrame of CoarseGrainer.fields) on grid (postproc.grid.Grid) -> path (.vtr)."""
     vtk, ns = _vtk()
@@ -45,11 +52,7 @@ def write_rz(fields, grid, path):
         _add(out, ns, name, values.T.ravel())
     velocity = np.column_stack([arrays[c].T.ravel() for c in ("v_r", "v_psi", "v_z")])
     _add(out, ns, "velocity_cylindrical", velocity)
-    writer = vtk.vtkXMLRectilinearGridWriter()
-    writer.SetFileName(path)
-    writer.SetInputData(out)
-    if not writer.Write():
-        raise SystemExit("postproc: could not write {}".format(path))
+    _write(vtk.vtkXMLRectilinearGridWriter(), out, path)
 
 
 def write_revolved(fields, grid, psi_range, path, segments=None):
@@ -79,8 +82,4 @@ def write_revolved(fields, grid, psi_range, path, segments=None):
     velocity = np.column_stack([(vr * c - vp * s).ravel(order="F"), (vr * s + vp * c).ravel(order="F"),
                                 vz.ravel(order="F")])
     _add(out, ns, "velocity", velocity)
-    writer = vtk.vtkXMLStructuredGridWriter()
-    writer.SetFileName(path)
-    writer.SetInputData(out)
-    if not writer.Write():
-        raise SystemExit("postproc: could not write {}".format(path))
+    _write(vtk.vtkXMLStructuredGridWriter(), out, path)

@@ -1,0 +1,198 @@
+#!/usr/bin/env python3
+"""The reference paper's series (WCPT7 2014), with LIGGGHTS' own cohesion models beside ours:
+runs every case for every seed, coarse-grains each run, and writes the figures and the table.
+
+    /usr/bin/python3 bench/paper.py --scene demo                 # the whole series, 3 seeds
+    /usr/bin/python3 bench/paper.py --scene demo --background    # the same, detached; log in the results
+    /usr/bin/python3 bench/paper.py --scene demo --cases dry,willett_42nl --seeds 1
+    /usr/bin/python3 bench/paper.py --scene demo --report        # figures and table from what is done
+    /usr/bin/python3 bench/paper.py --list                       # the cases and their mappings
+
+Resumable: a run whose results are in RESULTS/<scene>/runs/<case>_s<seed>/ is not run again,
+so an interrupted series goes on where it stopped when started again (a run cut short is run
+again from its start; each seed's settled packing is kept in RUNS and reused by every case).
+The dumps stay in RUNS (default runs/paper, not committed); what each run leaves in RESULTS
+(summary.json, fields.csv, a sample of its contacts) is small and is what the report reads, so
+the report can be regenerated without the dumps (RESULTS default: results/paper, committed).
+Progress: one line per run with its wall time and headline numbers, and the series' ETA.
+"""
+import argparse
+import json
+import os
+import re
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pandas as pd
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, ROOT)
+sys.path.insert(0, os.path.join(ROOT, "bench"))
+from postproc import cli, report  # noqa: E402
+import paper_report  # noqa: E402
+import splitbottom_runs  # noqa: E402
+
+SEEDS = (15485863, 32452843, 49979687)  # primes above 10000 (the 1st, 2nd and 3rd millionth)
+
+
+class Case:
+    def __init__(self, name, model, variables, family, mapping):
+        self.name, self.model, self.variables, self.family, self.mapping = name, model, variables, family, mapping
+
+
+# The paper's runs (ours) and LIGGGHTS' built-ins mapped to its 42 nl case. The mapping of each
+# built-in is stated and argued in its model file (inputs/models/<model>.in).
+CASES = [
+    Case("dry", "dry", {}, "ours", "no cohesion: the reference (paper: mu_m = 0.14)"),
+    Case("willett_4.2nl", "willett", {"Vb": 4.2e-12}, "ours", "Willett bridge, V_b = 4.2 nl"),
+    Case("willett_20nl", "willett", {"Vb": 20e-12}, "ours", "Willett bridge, V_b = 20 nl"),
+    Case("willett_42nl", "willett", {"Vb": 42e-12}, "ours", "Willett bridge, V_b = 42 nl"),
+    Case("willett_130nl", "willett", {"Vb": 130e-12}, "ours", "Willett bridge, V_b = 130 nl"),
+    Case("linear_irreversible", "linear_irreversible", {"f0": 0.0013, "kc": 50}, "ours",
+         "f0 = 1.3 mN, k_c = 50 N/m: the adhesive energy of one unloading of a 42 nl bridge (paper)"),
+    Case("sjkr", "sjkr", {}, "builtin", "equal adhesive stiffness: k_coh pi R* = k_c = 50 N/m (models/sjkr.in)"),
+    Case("easo", "easo", {}, "builtin", "equal bridge volume, 42 nl for two mean grains (models/easo.in)"),
+    Case("luding", "luding", {}, "builtin", "equal pull-off force f0 = 1.3 mN and adhesive stiffness (models/luding.in)"),
+]
+BY_NAME = {c.name: c for c in CASES}
+
+THERMO_PROBE = re.compile(r"^\s+\d+\s+[-\d.e+]+\s+[-\d.e+]+\s+\d+\s+\d+\s+([-\d.e+]+)\s*$", re.M)
+
+
+def run_dir(args, case, seed):
+    return os.path.join(args.runs, args.scene, "{}_s{}".format(case.name, seed))
+
+
+def result_dir(args, case, seed):
+    return os.path.join(args.results, args.scene, "runs", "{}_s{}".format(case.name, seed))
+
+
+def is_done(args, case, seed):
+    return os.path.exists(os.path.join(result_dir(args, case, seed), "summary.json"))
+
+
+def contact_sample(contacts, seed, n=4000):
+    """Overlap and normal force (positive: repulsive) of up to n contacts of the last snapshot,
+    and of up to n of its pairs apart (delta < 0: bridges), for the force-overlap figures."""
+    if contacts is None or len(contacts) == 0:
+        return pd.DataFrame(columns=["delta", "f_n"])
+    branch = contacts[["x1", "y1", "z1"]].to_numpy() - contacts[["x2", "y2", "z2"]].to_numpy()
+    normal = branch / np.linalg.norm(branch, axis=1)[:, None]
+    frame = pd.DataFrame({"delta": contacts["delta"].to_numpy(),
+                          "f_n": np.einsum("ij,ij->i", contacts[["fx", "fy", "fz"]].to_numpy(), normal)})
+    rng = np.random.default_rng(seed)
+    parts = []
+    for part in (frame[frame["delta"] >= 0], frame[frame["delta"] < 0]):
+        parts.append(part.iloc[rng.permutation(len(part))[:n]])
+    return pd.concat(parts).reset_index(drop=True)
+
+
+def run_one(args, case, seed):
+    """One run: LIGGGHTS (the seed's packing filled by its first case), postproc, the results."""
+    out = run_dir(args, case, seed)
+    variables = dict(scene=args.scene, model=case.model, seed=seed, fill=2, out=out,
+                     packing_dir=os.path.join(args.runs, args.scene, "packings_s{}".format(seed)), **case.variables)
+    start = time.time()
+    text, loops = splitbottom_runs.run(args.liggghts, out + "_work", variables, args.np)
+    wall = time.time() - start
+    probes = THERMO_PROBE.findall(text)
+    post_args = cli.parse([out, "--out", os.path.join(out, "post")])
+    result = cli.coarse_grain(out, post_args)
+    info, band, locus = result["info"], result["band"], result["locus"]
+    directory = result_dir(args, case, seed)
+    os.makedirs(directory, exist_ok=True)
+    result["fields"].drop(columns=["volume"]).to_csv(os.path.join(directory, "fields.csv"), index=False,
+                                                     float_format="%.6g")
+    contact_sample(result["contacts"], seed).to_csv(os.path.join(directory, "contacts_sample.csv"), index=False,
+                                                    float_format="%.6g")
+    shear_loops = loops[-2:]  # the deck's two shear runs (before and during the output window)
+    summary = {
+        "case": case.name, "model": case.model, "variables": case.variables, "family": case.family,
+        "mapping": case.mapping, "scene": args.scene, "seed": seed, "nprocs": args.np,
+        "wall_s": wall, "shear_loop_s": sum(t for t, _, _ in shear_loops),
+        "shear_steps": sum(s for _, s, _ in shear_loops), "grains": shear_loops[-1][2] if shear_loops else None,
+        "drive_ratio": float(probes[-1]) if probes else None,
+        "geometry": info["geometry"], "f_rot": info["f_rot"], "window": info["window"],
+        "mean_radius": info["mean_radius"], "dt": info["dt"],
+        "shear_band": band.to_dict(orient="records"),
+        "yield_locus": {k: locus.get(k) for k in ("mu_m", "mu_m_err", "c", "c_err", "n_cells", "mu_m_origin",
+                                                  "mu_m_origin_err", "wall_margin", "rate_threshold")},
+        "postproc": {"dr": post_args.dr, "dz": post_args.dz, "kernel": post_args.kernel},
+        "date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
+    }
+    with open(os.path.join(directory, "summary.json"), "w") as f:  # last: it marks the run done
+        json.dump(summary, f, indent=1, default=float)
+    return summary
+
+
+def parse(argv=None):
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--scene", choices=["tiny", "demo", "paper"], default="demo")
+    p.add_argument("--cases", default="all", help="comma-separated case names (see --list), or all")
+    p.add_argument("--seeds", type=int, default=3, help="number of seeds (1-{})".format(len(SEEDS)))
+    p.add_argument("--np", type=int, default=2, help="MPI ranks per run")
+    p.add_argument("--liggghts", default=os.path.join(ROOT, "build", "liggghts"))
+    p.add_argument("--runs", default=os.path.join(ROOT, "runs", "paper"), help="dumps and packings")
+    p.add_argument("--results", default=os.path.join(ROOT, "results", "paper"), help="what is committed")
+    p.add_argument("--report", action="store_true", help="only regenerate figures and table from the results")
+    p.add_argument("--background", action="store_true", help="detach; progress in RESULTS/<scene>/series.log")
+    p.add_argument("--list", action="store_true", help="print the cases and their mappings")
+    args = p.parse_args(argv)
+    if not 1 <= args.seeds <= len(SEEDS):
+        p.error("--seeds must be in 1..{}".format(len(SEEDS)))
+    names = [c.name for c in CASES] if args.cases == "all" else args.cases.split(",")
+    unknown = [n for n in names if n not in BY_NAME]
+    if unknown:
+        p.error("unknown case(s) {}; cases: {}".format(", ".join(unknown), ", ".join(BY_NAME)))
+    args.case_list = [BY_NAME[n] for n in names]
+    args.liggghts, args.runs, args.results = (os.path.abspath(a) for a in (args.liggghts, args.runs, args.results))
+    return args
+
+
+def detach(argv, args):
+    """Starts this command again without --background, detached, output to series.log."""
+    log = os.path.join(args.results, args.scene, "series.log")
+    os.makedirs(os.path.dirname(log), exist_ok=True)
+    command = [sys.executable, os.path.abspath(__file__)] + [a for a in argv if a != "--background"]
+    with open(log, "a") as f:
+        process = subprocess.Popen(command, stdout=f, stderr=subprocess.STDOUT, start_new_session=True)
+    print("paper: series running in the background (pid {}); progress: tail -f {}".format(process.pid, log))
+
+
+def main(argv=None):
+    argv = sys.argv[1:] if argv is None else argv
+    args = parse(argv)
+    if args.list:
+        for c in CASES:
+            print("{:20s} {:8s} {:20s} {}".format(c.name, c.family, c.model, c.mapping))
+        return
+    if args.background:
+        detach(argv, args)
+        return
+    if not args.report:
+        todo = [(c, s) for s in SEEDS[:args.seeds] for c in args.case_list]
+        pending = [(c, s) for c, s in todo if not is_done(args, c, s)]
+        print("paper: scene {}, {} runs, {} done, {} to run on {} ranks".format(
+            args.scene, len(todo), len(todo) - len(pending), len(pending), args.np), flush=True)
+        times = []
+        for k, (case, seed) in enumerate(pending):
+            summary = run_one(args, case, seed)
+            times.append(summary["wall_s"])
+            locus = summary["yield_locus"]
+            eta = np.mean(times) * (len(pending) - k - 1)
+            print("paper: [{}/{}] {} seed {}: {:.0f} s, mu_m = {}, c = {}, drive ratio {:.2f}; ETA {:.0f} min".format(
+                k + 1, len(pending), case.name, seed, summary["wall_s"],
+                report.with_error(locus["mu_m"], locus["mu_m_err"]),
+                report.with_error(locus["c"], locus["c_err"], "Pa"), summary["drive_ratio"] or float("nan"),
+                eta / 60), flush=True)
+        for case, seed in todo:
+            if (case, seed) not in pending:
+                print("paper: {} seed {}: done before, skipped".format(case.name, seed))
+    written = paper_report.write(os.path.join(args.results, args.scene), args.scene, CASES)
+    print("paper: wrote {}".format(written))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,264 @@
+"""The report of bench/paper.py: from the per-run results (RESULTS/<scene>/runs/<case>_s<seed>/:
+summary.json, fields.csv, contacts_sample.csv) the paper's figures 2-6 for our models, the same
+with LIGGGHTS' built-ins, series.csv / series.json (every number with its seed-to-seed error)
+and README.md (the table beside the paper's values). Nothing here is typed in: every number
+comes from the runs; the interpretation, written by hand, is NOTES.md beside it."""
+import glob
+import json
+import os
+import warnings
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
+
+from postproc import report  # noqa: E402
+
+HEIGHTS = (0.25, 0.5, 0.75)  # of the filling height H
+RATE_THRESHOLD = 0.08  # 1/s, the paper's
+COLOURS = {"dry": "black", "willett_4.2nl": "tab:blue", "willett_20nl": "tab:cyan", "willett_42nl": "tab:green",
+           "willett_130nl": "tab:red", "linear_irreversible": "tab:purple", "sjkr": "tab:orange", "easo": "tab:brown",
+           "luding": "tab:pink"}
+
+
+def load(directory):
+    """{case: [(summary, fields, contacts), ...]} of the runs done, seeds in order."""
+    runs = {}
+    for path in sorted(glob.glob(os.path.join(directory, "runs", "*", "summary.json"))):
+        summary = json.load(open(path))
+        here = os.path.dirname(path)
+        fields = pd.read_csv(os.path.join(here, "fields.csv"))
+        contacts = pd.read_csv(os.path.join(here, "contacts_sample.csv"))
+        runs.setdefault(summary["case"], []).append((summary, fields, contacts))
+    for case in runs:
+        runs[case].sort(key=lambda r: r[0]["seed"])
+    return runs
+
+
+def at_height(band, column, z):
+    rows = sorted((b["z"], b[column]) for b in band if b.get(column) is not None)
+    if len(rows) < 2 or z < rows[0][0] or z > rows[-1][0]:
+        return np.nan
+    zs, values = zip(*rows)
+    return float(np.interp(z, zs, values))
+
+
+def mean_error(values, fit_errors=None):
+    """(mean, error, kind): the standard error of the seeds' mean; with one seed, the fit's error."""
+    values = np.array([v for v in values if v is not None and np.isfinite(v)], dtype=float)
+    if len(values) == 0:
+        return np.nan, np.nan, "none"
+    if len(values) == 1:
+        err = fit_errors[0] if fit_errors else np.nan
+        return float(values[0]), float(err) if err is not None else np.nan, "fit (1 seed)"
+    return float(values.mean()), float(values.std(ddof=1) / np.sqrt(len(values))), "seeds ({})".format(len(values))
+
+
+def aggregate(runs, cases):
+    rows = []
+    for case in cases:
+        if case.name not in runs:
+            continue
+        summaries = [s for s, _, _ in runs[case.name]]
+        H = summaries[0]["geometry"]["H"]
+        row = {"case": case.name, "family": case.family, "model": case.model, "mapping": case.mapping,
+               "seeds": len(summaries), "scene": summaries[0]["scene"]}
+        for key in ("mu_m", "c", "mu_m_origin"):
+            row[key], row[key + "_err"], row[key + "_err_kind"] = mean_error(
+                [s["yield_locus"][key] for s in summaries], [s["yield_locus"].get(key + "_err") for s in summaries])
+        for f in HEIGHTS:
+            for column in ("R_c", "W"):
+                values = [at_height(s["shear_band"], column, f * H) for s in summaries]
+                errors = [at_height(s["shear_band"], column + "_err", f * H) for s in summaries]
+                key = "{}_{:.2f}H".format(column, f)
+                row[key], row[key + "_err"], _ = mean_error(values, errors)
+        row["drive_ratio"] = float(np.mean([s["drive_ratio"] for s in summaries if s["drive_ratio"] is not None]))
+        row["wall_s_per_run"] = float(np.mean([s["wall_s"] for s in summaries]))
+        row["shear_s_per_run"] = float(np.mean([s["shear_loop_s"] for s in summaries]))
+        row["grains"] = summaries[0]["grains"]
+        row["nprocs"] = summaries[0]["nprocs"]
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def _cells(fields, summary):
+    """The cells of the yield locus: strain rate above the threshold, away from the walls."""
+    g, margin = summary["geometry"], summary["yield_locus"]["wall_margin"]
+    keep = ((fields["strain_rate"] > RATE_THRESHOLD) & (fields["z"] > margin) & (fields["r"] > g["R_i"] + margin)
+            & (fields["r"] < g["R_o"] - margin) & fields["p"].notna() & fields["tau"].notna())
+    return fields[keep]
+
+
+def _label(name, table):
+    row = table.set_index("case").loc[name] if name in set(table["case"]) else None
+    return name if row is None else "{} (mu_m {}, c {})".format(
+        name, report.with_error(row["mu_m"], row["mu_m_err"]), report.with_error(row["c"], row["c_err"], "Pa"))
+
+
+def _legend(ax, **kw):
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(**kw)
+
+
+def _save(fig, path, title):
+    fig.suptitle(title, fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+def fig_force_overlap(runs, names, path, title, apart_panel):
+    panels = 2 if apart_panel else 1
+    fig, axes = plt.subplots(1, panels, figsize=(6.5 * panels, 4.8), squeeze=False)
+    for name in names:
+        if name not in runs:
+            continue
+        contacts = runs[name][0][2]
+        for k, ax in enumerate(axes[0]):
+            part = contacts if k == 0 else contacts[contacts["delta"] <= 0]
+            ax.scatter(part["delta"] * 1e6, part["f_n"] * 1e3, s=2, alpha=0.4, color=COLOURS.get(name), label=name)
+    for k, ax in enumerate(axes[0]):
+        ax.axhline(0, color="0.5", lw=0.5)
+        ax.axvline(0, color="0.5", lw=0.5)
+        ax.set_xlabel("overlap delta [um] (negative: apart)")
+        ax.set_ylabel("normal force f_n [mN] (positive: repulsive)")
+        ax.set_title("all contacts of the last snapshot" if k == 0 else "pairs apart (delta <= 0): the bridges",
+                     fontsize=9)
+        _legend(ax, fontsize=7, markerscale=4)
+    _save(fig, path, title)
+
+
+def fig_shear_band(runs, names, table, path, title):
+    fig, ax = plt.subplots(figsize=(7, 5))
+    for name in names:
+        if name not in runs:
+            continue
+        H = runs[name][0][0]["geometry"]["H"]
+        z = np.linspace(0.05, 0.95, 19) * H
+        rc = np.array([[at_height(s["shear_band"], "R_c", zz) for zz in z] for s, _, _ in runs[name]])
+        w = np.array([[at_height(s["shear_band"], "W", zz) for zz in z] for s, _, _ in runs[name]])
+        if not np.isfinite(rc).any():
+            continue  # no height with a fitted band
+        with warnings.catch_warnings():  # heights fitted in no seed stay NaN
+            warnings.simplefilter("ignore", RuntimeWarning)
+            rc_mean, w_mean = np.nanmean(rc, axis=0), np.nanmean(w, axis=0)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)
+            err = np.nanstd(rc, axis=0, ddof=1) / np.sqrt(len(rc)) if len(rc) > 1 else None
+        colour = COLOURS.get(name)
+        ax.errorbar(rc_mean * 1e3, z * 1e3, xerr=None if err is None else err * 1e3, color=colour, lw=2,
+                    capsize=2, label=name)
+        ax.plot((rc_mean - w_mean) * 1e3, z * 1e3, "--", color=colour, lw=1)
+        ax.plot((rc_mean + w_mean) * 1e3, z * 1e3, "--", color=colour, lw=1)
+    g = next(iter(runs.values()))[0][0]["geometry"]
+    ax.axvline(g["R_s"] * 1e3, color="0.5", ls=":", lw=1)
+    ax.set_xlabel("r [mm]: R_c (solid, seed-to-seed errors) and R_c -+ W (dashed)")
+    ax.set_ylabel("z [mm]")
+    _legend(ax, fontsize=8)
+    _save(fig, path, title)
+
+
+def fig_yield_locus(runs, names, table, path, title):
+    fig, ax = plt.subplots(figsize=(7, 5))
+    indexed = table.set_index("case")
+    for name in names:
+        if name not in runs:
+            continue
+        cells = pd.concat([_cells(f, s) for s, f, _ in runs[name]])
+        colour = COLOURS.get(name)
+        ax.scatter(cells["p"], cells["tau"], s=6, alpha=0.35, color=colour)
+        row = indexed.loc[name]
+        if not (np.isfinite(row["mu_m"]) and np.isfinite(row["c"])):
+            continue
+        p = np.linspace(0, cells["p"].max() if len(cells) else 1, 20)
+        ax.plot(p, row["mu_m"] * p + row["c"], color=colour, lw=2, label=_label(name, table))
+    ax.set_xlabel("pressure p [Pa]")
+    ax.set_ylabel("|tau| [Pa]")
+    ax.set_xlim(left=0)
+    ax.set_ylim(bottom=0)
+    _legend(ax, fontsize=7)
+    _save(fig, path, title + " (cells with strain rate > {:g} 1/s, all seeds; lines: mean fits)".format(
+        RATE_THRESHOLD))
+
+
+def fig_cohesion_vs_volume(table, path, title):
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    rows = table[table["case"].str.startswith("willett") | (table["case"] == "dry")]
+    volumes = [0.0 if c == "dry" else float(c.split("_")[1][:-2]) for c in rows["case"]]
+    ax.errorbar(volumes, rows["c"], yerr=rows["c_err"], fmt="o-", capsize=4, color="tab:green")
+    ax.axhline(0, color="0.5", lw=0.5)
+    ax.set_xlabel("liquid bridge volume V_b [nl] (0: dry)")
+    ax.set_ylabel("macroscopic cohesion c [Pa]")
+    _save(fig, path, title)
+
+
+def markdown(table, scene, notes):
+    def value(row, key, unit="", scale=1.0):
+        return report.with_error(row[key], row[key + "_err"], unit, scale)
+    lines = ["# The reference paper's series, scene `{}`".format(scene), "",
+             "Generated by `bench/paper.py --scene {} --report` from `runs/*/summary.json` (do not edit: the".format(scene),
+             "interpretation is NOTES.md). Errors: standard error of the mean over the seeds (kind in",
+             "series.csv; with one seed the fit's own error, which underestimates it). R_c and W at half the",
+             "filling height H; wall time: one run on the stated ranks, fill included when the seed's",
+             "packing was made by it.", "",
+             "| case | family | seeds | mu_m | c | mu_m (c = 0) | R_c(H/2) [mm] | W(H/2) [mm] | drive ratio | "
+             "wall time per run | paper |", "|" + "---|" * 11]
+    paper = {"dry": "mu_m = 0.14, c = 0", "willett_4.2nl": "band wider than dry, R_c unchanged",
+             "willett_130nl": "widest band; c largest (Fig. 5b)", "willett_42nl": "c > 0 (Fig. 5b)",
+             "willett_20nl": "c between 4.2 and 42 nl", "linear_irreversible": "much larger yield stress than 42 nl (Fig. 6)"}
+    for _, row in table.iterrows():
+        lines.append("| {} | {} | {} | {} | {} | {} | {} | {} | {:.2f} | {:.0f} s ({} MPI ranks, {} grains) | {} |".format(
+            row["case"], row["family"], row["seeds"], value(row, "mu_m"), value(row, "c", "Pa"),
+            value(row, "mu_m_origin"), value(row, "R_c_0.50H", scale=1e-3), value(row, "W_0.50H", scale=1e-3),
+            row["drive_ratio"], row["wall_s_per_run"], row["nprocs"], row["grains"], paper.get(row["case"], "")))
+    lines += ["", "Mappings (how each case is set up; the built-ins' reasons are in inputs/models/):", ""]
+    lines += ["- `{}`: {}".format(row["case"], row["mapping"]) for _, row in table.iterrows()]
+    lines += ["", "Figures: fig2_force_overlap_linear_irreversible.png, fig3_force_overlap_willett.png,",
+              "fig4_shear_band.png, fig5a_yield_locus.png, fig5b_cohesion_vs_volume.png, fig6_yield_locus_adhesive.png;",
+              "with LIGGGHTS' built-ins: builtins_force_overlap.png, builtins_shear_band.png, builtins_yield_locus.png.", ""]
+    if notes:
+        lines += ["## Notes", "", notes.strip(), ""]
+    return "\n".join(lines) + "\n"
+
+
+def write(directory, scene, cases):
+    runs = load(directory)
+    if not runs:
+        raise SystemExit("paper: no run done in {}".format(directory))
+    table = aggregate(runs, cases)
+    table.to_csv(os.path.join(directory, "series.csv"), index=False)
+    with open(os.path.join(directory, "series.json"), "w") as f:
+        json.dump(table.to_dict(orient="records"), f, indent=1, default=float)
+    wet = ["dry", "willett_4.2nl", "willett_20nl", "willett_42nl", "willett_130nl"]
+    figures = [
+        (fig_force_overlap, (runs, ["linear_irreversible"], "fig2_force_overlap_linear_irreversible.png",
+                             "Fig. 2: linear irreversible adhesion, force against overlap", False)),
+        (fig_force_overlap, (runs, wet[1:], "fig3_force_overlap_willett.png",
+                             "Fig. 3: Willett bridges of 4 volumes, force against overlap", True)),
+        (fig_shear_band, (runs, ["dry", "willett_4.2nl", "willett_130nl", "willett_20nl", "willett_42nl"], table,
+                          "fig4_shear_band.png", "Fig. 4: shear band, dry and wet")),
+        (fig_yield_locus, (runs, ["dry", "willett_42nl", "willett_130nl"], table, "fig5a_yield_locus.png",
+                           "Fig. 5a: yield locus, dry and wet")),
+        (fig_cohesion_vs_volume, (table, "fig5b_cohesion_vs_volume.png", "Fig. 5b: cohesion against bridge volume")),
+        (fig_yield_locus, (runs, ["dry", "willett_42nl", "linear_irreversible"], table, "fig6_yield_locus_adhesive.png",
+                           "Fig. 6: yield locus, dry, 42 nl and linear irreversible")),
+        (fig_force_overlap, (runs, ["willett_42nl", "linear_irreversible", "sjkr", "easo", "luding"],
+                             "builtins_force_overlap.png", "ours and LIGGGHTS' built-ins, force against overlap", True)),
+        (fig_shear_band, (runs, ["dry", "willett_42nl", "linear_irreversible", "sjkr", "easo", "luding"], table,
+                          "builtins_shear_band.png", "shear band: ours and LIGGGHTS' built-ins")),
+        (fig_yield_locus, (runs, ["dry", "willett_42nl", "linear_irreversible", "sjkr", "easo", "luding"], table,
+                           "builtins_yield_locus.png", "yield locus: ours and LIGGGHTS' built-ins")),
+    ]
+    for function, arguments in figures:
+        arguments = list(arguments)
+        name_index = next(i for i, a in enumerate(arguments) if isinstance(a, str) and a.endswith(".png"))
+        arguments[name_index] = os.path.join(directory, arguments[name_index])
+        function(*arguments)
+    notes_path = os.path.join(directory, "NOTES.md")
+    notes = open(notes_path).read() if os.path.exists(notes_path) else ""
+    with open(os.path.join(directory, "README.md"), "w") as f:
+        f.write(markdown(table, scene, notes))
+    return directory

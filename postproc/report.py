@@ -6,7 +6,8 @@ import math
 
 def with_error(value, error, unit="", scale=1.0):
     """'0.161 ± 0.004' style text of value ± error (both divided by scale, then unit appended).
-    The error keeps two significant digits; the value is rounded to the error's last digit.
+    The error keeps two significant digits; the value is rounded to the error's last digit;
+    values below 1e-4 or from 1e6 on share a power of ten with their error.
     Without a usable error the value gets four significant digits and '(no error)'."""
     if value is None or not math.isfinite(value):
         return "n/a"
@@ -15,6 +16,10 @@ def with_error(value, error, unit="", scale=1.0):
     if error is None or not math.isfinite(error) or error <= 0:
         return "{:.4g}{} (no error)".format(v, suffix)
     e = error / scale
+    magnitude = int(math.floor(math.log10(abs(v) if v != 0 else e)))
+    if magnitude < -4 or magnitude >= 6:  # a common power of ten: (1.60 ± 0.21)e-15
+        text = with_error(v / 10.0 ** magnitude, e / 10.0 ** magnitude)
+        return "({})e{}{}".format(text, magnitude, suffix)
     decimals = 1 - int(math.floor(math.log10(e)))  # two significant digits of the error
     if decimals <= 0:  # error of 10 or more: integers, rounded to the error's digits
         step = 10.0 ** (-decimals)
@@ -22,13 +27,15 @@ def with_error(value, error, unit="", scale=1.0):
     return "{:.{d}f} ± {:.{d}f}{}".format(v, e, suffix, d=decimals)
 
 
-def headline(summary, n_heights=3):
-    """Markdown lines: the run's shear band at n_heights heights and its yield locus."""
+def headline(summary, fractions=(0.25, 0.5, 0.75)):
+    """Markdown lines: the run's shear band at the fitted heights nearest to the given fractions
+    of the filling height H, and its yield locus."""
     band = summary.get("shear_band") or []
     locus = summary.get("yield_locus") or {}
     lines = []
     if band:
-        picks = sorted({round(k * (len(band) - 1) / max(n_heights - 1, 1)) for k in range(n_heights)})
+        H = summary["geometry"]["H"]
+        picks = sorted({min(range(len(band)), key=lambda k: abs(band[k]["z"] - f * H)) for f in fractions})
         lines.append("| z [mm] | R_c [mm] | W [mm] |")
         lines.append("|---|---|---|")
         for k in picks:

@@ -192,6 +192,9 @@ def test_every_gives_windows_that_add_up_to_the_whole(tmp_path):
     (98765.0, 4321.0, "Pa", 1.0, "98800 ± 4300 Pa"),
     (0.123, 0.0196, "", 1.0, "0.123 ± 0.020"),
     (1.0, None, "", 1.0, "1 (no error)"),
+    (1.6e-15, 2.1e-16, "", 1.0, "(1.60 ± 0.21)e-15"),
+    (2.5e7, 3.1e5, "Pa", 1.0, "(2.500 ± 0.031)e7 Pa"),
+    (0.0, 0.004, "", 1.0, "0.0000 ± 0.0040"),
     (None, 0.1, "", 1.0, "n/a"),
 ])
 def test_numbers_are_printed_with_the_digits_their_error_allows(value, error, unit, scale, text):
@@ -211,5 +214,5 @@ def test_summary_md_has_the_headline_numbers(tmp_path):
     text = (tmp_path / "out" / "run" / "summary.md").read_text()
     assert "| z [mm] | R_c [mm] | W [mm] |" in text and "±" in text and "mu_m" in text
     summary = json.load(open(tmp_path / "out" / "run" / "summary.json"))
-    row = summary["shear_band"][0]
+    row = min(summary["shear_band"], key=lambda b: abs(b["z"] - 0.5 * GEOMETRY["H"]))  # nearest H/2
     assert report.with_error(row["R_c"], row["R_c_err"], scale=1e-3) in text

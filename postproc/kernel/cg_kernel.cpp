@@ -1,11 +1,11 @@
 // Compiled deposition kernel of postproc (bound with pybind11): grains and contact branches
 // deposited on the r-z grid with the kernels of postproc/grid.py (bins, Gaussian, Lucy).
 //
-// It computes what postproc/grid.py and postproc/fields.py compute with numpy, in the same
-// order of operations per point (so that fields agree to round-off), in one pass over the
-// data and without temporaries: per branch point the radius, the cylindrical components of
-// force and branch, their symmetric product, then the kernel's weights on the nodes.
-// The numpy path stays the reference; tests/decks/test_cg_kernel.py compares both.
+// It computes what postproc/grid.py and postproc/fields.py compute with numpy (the same
+// quantities and the same node sets, so that fields agree to round-off) in one pass over the
+// data: per branch point the radius, the cylindrical components of force and branch, their
+// symmetric product, then the kernel's weights on the nodes and the sums. The numpy path stays
+// the reference; tests/decks/test_cg_kernel.py compares both.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
@@ -14,9 +14,9 @@
 #include <cstdint>
 #include <cstring>
 #include <memory>
-#include <vector>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace py = pybind11;
 
@@ -29,8 +29,8 @@ struct Grid {
     double r0, z0, dr, dz;
     int nr, nz;
     Kernel kernel;
-    double width;    // Gaussian: standard deviation; Lucy: its cutoff c (grid.py converts)
-    double cutoff2;  // squared cutoff of the smooth kernels
+    double width;    // the smooth kernels' standard deviation
+    double cutoff2;  // squared cutoff of the smooth kernels (grid.py: 3 w Gaussian, 3.35 w Lucy)
     int reach_i, reach_j;
     double inv_dr, inv_dz;
     double gauss_factor;  // -1/(2 w^2)
@@ -80,20 +80,18 @@ struct Sector {
     }
 };
 
-// Adds the quantities v[0..N) of a point at (r, z) to `sums`, spread by the kernel K over the
-// nodes within its cutoff with weights normalized to one per point (as grid.py does).
-// N = 0: the number of quantities is known at run time only.
-//
 // A node's quantities as one vector of 8 lanes (AVX-512; two AVX2 or four SSE2 operations
 // elsewhere); unaligned access allowed.
 typedef double Lanes __attribute__((vector_size(64), aligned(8)));
 constexpr int kLanes = 8;
 
+// A point's N quantities (N = 0: known at run time only) spread by a smooth kernel over the
+// nodes within its cutoff, with weights normalized to one per point (as grid.py does).
 // The smooth kernels deposit into a padded copy of the grid, each node a run of Lanes (8 or 16
 // doubles for the 6 or 13 quantities), with a margin around the grid as wide as a footprint.
 // A point's footprint, the rectangle of nodes that can be within the cutoff (3 x 3 to 4 x 4 for
 // a cutoff of 1.5 cells), then needs no test per node: nodes beyond the cutoff or off the grid
-// get weight zero (and still count in no normalization), and every node of the rectangle gets
+// get weight zero (and add nothing to the normalization), and every node of the rectangle gets
 // one or two vector multiply-adds. fold() adds the copy's grid nodes to the output.
 class Footprint {
 public:

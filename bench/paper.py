@@ -34,7 +34,8 @@ from postproc import cli, report  # noqa: E402
 import paper_report  # noqa: E402
 import splitbottom_runs  # noqa: E402
 
-SEEDS = (15485863, 32452843, 49979687)  # primes above 10000 (the 1st, 2nd and 3rd millionth)
+# primes above 10000 (the 1, 10 and 11 millionth) and none of the templates' seeds in fill.in
+SEEDS = (15485863, 179424673, 198491317)
 
 
 class Case:

@@ -196,6 +196,7 @@ def test_sector_scene(liggghts, packing, sector_packing, model, nprocs):
 
 BAD = [
     ({"sector": 200}, "sector must be 0 or 360 (the full ring) or in (0, 180] degrees"),
+    ({"seed": 32452843}, "seed must be a prime above 10000 other than the particle templates' seeds"),
     ({"r_min": -1e-3}, "need 0 < r_min <= r_max"),
     ({"R_s": 0.01}, "need 0 < R_i < R_s < R_o"),
     ({"R_s": 0.2}, "need 0 < R_i < R_s < R_o"),

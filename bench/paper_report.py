@@ -180,7 +180,7 @@ def fig_yield_locus(runs, names, table, path, title):
     ax.set_xlim(left=0)
     ax.set_ylim(bottom=0)
     _legend(ax, fontsize=7)
-    _save(fig, path, title + " (cells with strain rate > {:g} 1/s, all seeds; lines: mean fits)".format(
+    _save(fig, path, title + "\n(cells with strain rate > {:g} 1/s, all seeds; lines: mean fits over the seeds)".format(
         RATE_THRESHOLD))
 
 
@@ -233,30 +233,31 @@ def write(directory, scene, cases):
     with open(os.path.join(directory, "series.json"), "w") as f:
         json.dump(table.to_dict(orient="records"), f, indent=1, default=float)
     wet = ["dry", "willett_4.2nl", "willett_20nl", "willett_42nl", "willett_130nl"]
-    figures = [
-        (fig_force_overlap, (runs, ["linear_irreversible"], "fig2_force_overlap_linear_irreversible.png",
-                             "Fig. 2: linear irreversible adhesion, force against overlap", False)),
-        (fig_force_overlap, (runs, wet[1:], "fig3_force_overlap_willett.png",
-                             "Fig. 3: Willett bridges of 4 volumes, force against overlap", True)),
-        (fig_shear_band, (runs, ["dry", "willett_4.2nl", "willett_130nl", "willett_20nl", "willett_42nl"], table,
-                          "fig4_shear_band.png", "Fig. 4: shear band, dry and wet")),
-        (fig_yield_locus, (runs, ["dry", "willett_42nl", "willett_130nl"], table, "fig5a_yield_locus.png",
-                           "Fig. 5a: yield locus, dry and wet")),
-        (fig_cohesion_vs_volume, (table, "fig5b_cohesion_vs_volume.png", "Fig. 5b: cohesion against bridge volume")),
-        (fig_yield_locus, (runs, ["dry", "willett_42nl", "linear_irreversible"], table, "fig6_yield_locus_adhesive.png",
-                           "Fig. 6: yield locus, dry, 42 nl and linear irreversible")),
-        (fig_force_overlap, (runs, ["willett_42nl", "linear_irreversible", "sjkr", "easo", "luding"],
-                             "builtins_force_overlap.png", "ours and LIGGGHTS' built-ins, force against overlap", True)),
-        (fig_shear_band, (runs, ["dry", "willett_42nl", "linear_irreversible", "sjkr", "easo", "luding"], table,
-                          "builtins_shear_band.png", "shear band: ours and LIGGGHTS' built-ins")),
-        (fig_yield_locus, (runs, ["dry", "willett_42nl", "linear_irreversible", "sjkr", "easo", "luding"], table,
-                           "builtins_yield_locus.png", "yield locus: ours and LIGGGHTS' built-ins")),
-    ]
-    for function, arguments in figures:
-        arguments = list(arguments)
-        name_index = next(i for i, a in enumerate(arguments) if isinstance(a, str) and a.endswith(".png"))
-        arguments[name_index] = os.path.join(directory, arguments[name_index])
-        function(*arguments)
+    ours_and_builtins = ["dry", "willett_42nl", "linear_irreversible", "sjkr", "easo", "luding"]
+    figures = {
+        "fig2_force_overlap_linear_irreversible.png": lambda path: fig_force_overlap(
+            runs, ["linear_irreversible"], path, "Fig. 2: linear irreversible adhesion, force against overlap", False),
+        "fig3_force_overlap_willett.png": lambda path: fig_force_overlap(
+            runs, wet[1:], path, "Fig. 3: Willett bridges of 4 volumes, force against overlap", True),
+        "fig4_shear_band.png": lambda path: fig_shear_band(
+            runs, ["dry", "willett_4.2nl", "willett_130nl", "willett_20nl", "willett_42nl"], table, path,
+            "Fig. 4: shear band, dry and wet"),
+        "fig5a_yield_locus.png": lambda path: fig_yield_locus(
+            runs, ["dry", "willett_42nl", "willett_130nl"], table, path, "Fig. 5a: yield locus, dry and wet"),
+        "fig5b_cohesion_vs_volume.png": lambda path: fig_cohesion_vs_volume(
+            table, path, "Fig. 5b: cohesion against bridge volume"),
+        "fig6_yield_locus_adhesive.png": lambda path: fig_yield_locus(
+            runs, ["dry", "willett_42nl", "linear_irreversible"], table, path,
+            "Fig. 6: yield locus, dry, 42 nl and linear irreversible"),
+        "builtins_force_overlap.png": lambda path: fig_force_overlap(
+            runs, ours_and_builtins[1:], path, "ours and LIGGGHTS' built-ins, force against overlap", True),
+        "builtins_shear_band.png": lambda path: fig_shear_band(
+            runs, ours_and_builtins, table, path, "shear band: ours and LIGGGHTS' built-ins"),
+        "builtins_yield_locus.png": lambda path: fig_yield_locus(
+            runs, ours_and_builtins, table, path, "yield locus: ours and LIGGGHTS' built-ins"),
+    }
+    for name, draw in figures.items():
+        draw(os.path.join(directory, name))
     notes_path = os.path.join(directory, "NOTES.md")
     notes = open(notes_path).read() if os.path.exists(notes_path) else ""
     with open(os.path.join(directory, "README.md"), "w") as f:

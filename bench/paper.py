@@ -53,7 +53,7 @@ CASES = [
     Case("willett_130nl", "willett", {"Vb": 130e-12}, "ours", "Willett bridge, V_b = 130 nl"),
     Case("linear_irreversible", "linear_irreversible", {"f0": 0.0013, "kc": 50}, "ours",
          "f0 = 1.3 mN, k_c = 50 N/m: the adhesive energy of one unloading of a 42 nl bridge (paper)"),
-    Case("sjkr", "sjkr", {}, "builtin", "equal adhesive stiffness: k_coh pi R* = k_c = 50 N/m (models/sjkr.in)"),
+    Case("sjkr", "sjkr", {}, "builtin", "equal adhesive stiffness: k_coh 2 pi R* = k_c = 50 N/m (models/sjkr.in)"),
     Case("easo", "easo", {}, "builtin", "equal bridge volume, 42 nl for two mean grains (models/easo.in)"),
     Case("luding", "luding", {}, "builtin", "equal pull-off force f0 = 1.3 mN and adhesive stiffness (models/luding.in)"),
 ]

@@ -21,21 +21,13 @@ import pandas as pd
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, ROOT)
-from postproc import cli  # noqa: E402
+from postproc import cli, fit  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import benchmeta  # noqa: E402
 
 WIDTHS_PER_DIAMETER = (0.25, 0.35, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0)
 HEIGHTS_PER_H = (0.25, 0.5, 0.75)
-
-
-def at_height(band, column, z):
-    """A fitted profile column at height z (linear between the fitted rows), NaN outside."""
-    band = band.dropna(subset=[column]).sort_values("z")
-    if len(band) < 2 or z < band["z"].iloc[0] or z > band["z"].iloc[-1]:
-        return np.nan
-    return float(np.interp(z, band["z"], band[column]))
 
 
 def one(run_dir, kernel, width, diameter, geometry):
@@ -51,9 +43,9 @@ def one(run_dir, kernel, width, diameter, geometry):
            "seconds": time.perf_counter() - start}
     for f in HEIGHTS_PER_H:
         z = f * geometry["H"]
-        row["R_c_{:.2f}H".format(f)] = at_height(band, "R_c", z)
-        row["W_{:.2f}H".format(f)] = at_height(band, "W", z)
-        row["W_err_{:.2f}H".format(f)] = at_height(band, "W_err", z)
+        row["R_c_{:.2f}H".format(f)] = fit.band_at_height(band, "R_c", z)
+        row["W_{:.2f}H".format(f)] = fit.band_at_height(band, "W", z)
+        row["W_err_{:.2f}H".format(f)] = fit.band_at_height(band, "W_err", z)
     for key in ("mu_m", "mu_m_err", "c", "c_err", "mu_m_origin", "mu_m_origin_err", "n_cells"):
         row[key] = locus.get(key)
     # a field in the bulk: mean solid fraction of the cells between a quarter and half of H

@@ -15,7 +15,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from postproc import report  # noqa: E402
+from postproc import fit, report  # noqa: E402
 
 HEIGHTS = (0.25, 0.5, 0.75)  # of the filling height H
 RATE_THRESHOLD = 0.08  # 1/s, the paper's
@@ -36,14 +36,6 @@ def load(directory):
     for case in runs:
         runs[case].sort(key=lambda r: r[0]["seed"])
     return runs
-
-
-def at_height(band, column, z):
-    rows = sorted((b["z"], b[column]) for b in band if b.get(column) is not None)
-    if len(rows) < 2 or z < rows[0][0] or z > rows[-1][0]:
-        return np.nan
-    zs, values = zip(*rows)
-    return float(np.interp(z, zs, values))
 
 
 def mean_error(values, fit_errors=None):
@@ -71,8 +63,8 @@ def aggregate(runs, cases):
                 [s["yield_locus"][key] for s in summaries], [s["yield_locus"].get(key + "_err") for s in summaries])
         for f in HEIGHTS:
             for column in ("R_c", "W"):
-                values = [at_height(s["shear_band"], column, f * H) for s in summaries]
-                errors = [at_height(s["shear_band"], column + "_err", f * H) for s in summaries]
+                values = [fit.band_at_height(s["shear_band"], column, f * H) for s in summaries]
+                errors = [fit.band_at_height(s["shear_band"], column + "_err", f * H) for s in summaries]
                 key = "{}_{:.2f}H".format(column, f)
                 row[key], row[key + "_err"], _ = mean_error(values, errors)
         row["drive_ratio"] = float(np.mean([s["drive_ratio"] for s in summaries if s["drive_ratio"] is not None]))
@@ -86,10 +78,8 @@ def aggregate(runs, cases):
 
 def _cells(fields, summary):
     """The cells of the yield locus: strain rate above the threshold, away from the walls."""
-    g, margin = summary["geometry"], summary["yield_locus"]["wall_margin"]
-    keep = ((fields["strain_rate"] > RATE_THRESHOLD) & (fields["z"] > margin) & (fields["r"] > g["R_i"] + margin)
-            & (fields["r"] < g["R_o"] - margin) & fields["p"].notna() & fields["tau"].notna())
-    return fields[keep]
+    cells = fit.away_from_walls(fields, summary["geometry"], summary["yield_locus"]["wall_margin"])
+    return cells[(cells["strain_rate"] > RATE_THRESHOLD) & cells["p"].notna() & cells["tau"].notna()]
 
 
 def _label(name, table):
@@ -138,8 +128,8 @@ def fig_shear_band(runs, names, table, path, title):
             continue
         H = runs[name][0][0]["geometry"]["H"]
         z = np.linspace(0.05, 0.95, 19) * H
-        rc = np.array([[at_height(s["shear_band"], "R_c", zz) for zz in z] for s, _, _ in runs[name]])
-        w = np.array([[at_height(s["shear_band"], "W", zz) for zz in z] for s, _, _ in runs[name]])
+        rc = np.array([[fit.band_at_height(s["shear_band"], "R_c", zz) for zz in z] for s, _, _ in runs[name]])
+        w = np.array([[fit.band_at_height(s["shear_band"], "W", zz) for zz in z] for s, _, _ in runs[name]])
         if not np.isfinite(rc).any():
             continue  # no height with a fitted band
         with warnings.catch_warnings():  # heights fitted in no seed stay NaN

@@ -55,9 +55,7 @@ def _band_and_locus(table, info, args):
     geometry = info["geometry"]
     band = fit.shear_band(table, geometry, info["f_rot"])
     margin = args.wall_margin if args.wall_margin is not None else 4 * info["mean_radius"]
-    interior = ((table["z"] > margin) & (table["r"] > geometry["R_i"] + margin)
-                & (table["r"] < geometry["R_o"] - margin))
-    locus = fit.yield_locus(table[interior], args.rate_threshold)
+    locus = fit.yield_locus(fit.away_from_walls(table, geometry, margin), args.rate_threshold)
     locus["wall_margin"] = margin
     return band, locus
 

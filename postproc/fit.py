@@ -52,3 +52,20 @@ def yield_locus(fields, rate_threshold, confidence=0.95):
                c=fit.intercept, c_err=fit.intercept_stderr, c_ci=t * fit.intercept_stderr,
                r_value=fit.rvalue, mu_m_origin=origin, mu_m_origin_err=origin_err)
     return out
+
+
+def band_at_height(band, column, z):
+    """A column of shear_band's result (a DataFrame or its records) at height z, linear between
+    the fitted heights; NaN outside them or with fewer than two."""
+    rows = sorted((b["z"], b[column]) for b in (band.to_dict(orient="records") if hasattr(band, "to_dict") else band)
+                  if b.get(column) is not None and np.isfinite(b[column]))
+    if len(rows) < 2 or z < rows[0][0] or z > rows[-1][0]:
+        return np.nan
+    zs, values = zip(*rows)
+    return float(np.interp(z, zs, values))
+
+
+def away_from_walls(fields, geometry, margin):
+    """The cells farther than margin from the bottom and both cylinders (the yield locus's)."""
+    return fields[(fields["z"] > margin) & (fields["r"] > geometry["R_i"] + margin)
+                  & (fields["r"] < geometry["R_o"] - margin)]

@@ -39,6 +39,7 @@ add_executable(liggghts
     src-plugin/main.cpp
     src-plugin/register_generic.cpp
     src-plugin/register_models.cpp
+    src-plugin/register_variants.cpp
     src-plugin/sector/axial_balance.cpp
     src-plugin/sector/comm_sector.cpp
     src-plugin/sector/domain_sector.cpp

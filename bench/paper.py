@@ -9,8 +9,10 @@ runs every case for every seed, coarse-grains each run, and writes the figures a
     /usr/bin/python3 bench/paper.py --list                       # the cases and their mappings
 
 Resumable: a run whose results are in RESULTS/<scene>/runs/<case>_s<seed>/ is not run again,
-so an interrupted series goes on where it stopped when started again (a run cut short is run
-again from its start; each seed's settled packing is kept in RUNS and reused by every case).
+so an interrupted series goes on where it stopped when started again; a run cut short goes on
+from its newest restart file (the paper scene writes one every 100,000 steps, --restart-every),
+or from its start when it has none; each seed's settled packing is kept in RUNS and reused by
+every case. A run's wall time is the sum over its attempts.
 The dumps stay in RUNS (default runs/paper, not committed); what each run leaves in RESULTS
 (summary.json, fields.csv, a sample of its contacts) is small and is what the report reads, so
 the report can be regenerated without the dumps (RESULTS default: results/paper, committed).
@@ -90,14 +92,71 @@ def contact_sample(contacts, seed, n=4000):
     return pd.concat(parts).reset_index(drop=True)
 
 
+def restart_files(out):
+    """The run's two restart files (in.splitbottom -var restart_every), newest first."""
+    files = [os.path.join(out, "restart.{}".format(k)) for k in (0, 1)]
+    return sorted((f for f in files if os.path.exists(f) and os.path.getsize(f) > 0), key=os.path.getmtime,
+                  reverse=True)
+
+
+def shear_loops(text):
+    """(seconds, steps, grains) of the shear stage's runs in LIGGGHTS' output (one per part when
+    the stage writes restart files)."""
+    start = text.find("in.splitbottom: shearing")
+    return splitbottom_runs.loops(text[start:]) if start >= 0 else []
+
+
+def attempts_so_far(work):
+    """The earlier attempts of a run that was cut short (attempts.json in its work directory):
+    their wall times (start to the last write of their log) and the shear parts they finished."""
+    path = os.path.join(work, "attempts.json")
+    attempts = json.load(open(path)) if os.path.exists(path) else []
+    log = os.path.join(work, "log.liggghts")
+    if attempts and os.path.exists(log):  # the log of the attempt that was cut short
+        os.replace(log, os.path.join(work, "log.attempt{}".format(len(attempts) - 1)))
+    for k, a in enumerate(attempts):
+        log = os.path.join(work, "log.attempt{}".format(k))
+        if "wall_s" not in a and os.path.exists(log):
+            a["wall_s"] = os.path.getmtime(log) - a["start"]
+            a["shear_loops"] = shear_loops(open(log, errors="replace").read())
+    return attempts
+
+
 def run_one(args, case, seed):
-    """One run: LIGGGHTS (the seed's packing filled by its first case), postproc, the results."""
-    out = run_dir(args, case, seed)
+    """One run: LIGGGHTS (the seed's packing filled by its first case), postproc, the results.
+    A run cut short goes on from its newest restart file (written every --restart-every steps)."""
+    out, work = run_dir(args, case, seed), run_dir(args, case, seed) + "_work"
     variables = dict(scene=args.scene, model=case.model, seed=seed, fill=2, out=out,
-                     packing_dir=os.path.join(args.runs, args.scene, "packings_s{}".format(seed)), **case.variables)
-    start = time.time()
-    text, loops = splitbottom_runs.run(args.liggghts, out + "_work", variables, args.np)
-    wall = time.time() - start
+                     packing_dir=os.path.join(args.runs, args.scene, "packings_s{}".format(seed)),
+                     restart_every=args.restart_every, **case.variables)
+    os.makedirs(work, exist_ok=True)
+    attempts = attempts_so_far(work)
+    # Newest restart file first; the other if the newest was cut short while it was written, and
+    # the run from its start if neither can be read.
+    candidates = (restart_files(out) if attempts else []) + [None]
+    for k, restart in enumerate(candidates):
+        for key in ("resume", "restart_file"):
+            variables.pop(key, None)
+        if restart:
+            variables.update(resume=1, restart_file=restart)
+            print("paper: {} seed {}: resuming from {} (attempt {})".format(case.name, seed, restart,
+                                                                           len(attempts) + 1), flush=True)
+        attempts.append({"start": time.time(), "resumed_from": restart})
+        json.dump(attempts, open(os.path.join(work, "attempts.json"), "w"), indent=1)
+        try:
+            text, _ = splitbottom_runs.run(args.liggghts, work, variables, args.np)
+            break
+        except RuntimeError as failed:
+            unreadable = restart and "resuming the shear stage" in str(failed) and "Setting up run" not in str(failed)
+            if not unreadable:
+                raise
+            print("paper: {} could not be read; trying {}".format(
+                restart, candidates[k + 1] or "the run from its start"), flush=True)
+            attempts.pop()
+    attempts[-1].update(wall_s=time.time() - attempts[-1]["start"], shear_loops=shear_loops(text))
+    json.dump(attempts, open(os.path.join(work, "attempts.json"), "w"), indent=1)
+    wall = sum(a.get("wall_s", 0.0) for a in attempts)
+    loops = [loop for a in attempts for loop in a.get("shear_loops", [])]
     probes = THERMO_PROBE.findall(text)
     post_args = cli.parse([out, "--out", os.path.join(out, "post")])
     result = cli.coarse_grain(out, post_args)
@@ -108,12 +167,11 @@ def run_one(args, case, seed):
                                                      float_format="%.6g")
     contact_sample(result["contacts"], seed).to_csv(os.path.join(directory, "contacts_sample.csv"), index=False,
                                                     float_format="%.6g")
-    shear_loops = loops[-2:]  # the deck's two shear runs (before and during the output window)
     summary = {
         "case": case.name, "model": case.model, "variables": case.variables, "family": case.family,
         "mapping": case.mapping, "scene": args.scene, "seed": seed, "nprocs": args.np,
-        "wall_s": wall, "shear_loop_s": sum(t for t, _, _ in shear_loops),
-        "shear_steps": sum(s for _, s, _ in shear_loops), "grains": shear_loops[-1][2] if shear_loops else None,
+        "wall_s": wall, "attempts": len(attempts), "shear_loop_s": sum(t for t, _, _ in loops),
+        "shear_steps": sum(n for _, n, _ in loops), "grains": loops[-1][2] if loops else None,
         "drive_ratio": float(probes[-1]) if probes else None,
         "geometry": info["geometry"], "f_rot": info["f_rot"], "window": info["window"],
         "mean_radius": info["mean_radius"], "dt": info["dt"],
@@ -134,6 +192,9 @@ def parse(argv=None):
     p.add_argument("--cases", default="all", help="comma-separated case names (see --list), or all")
     p.add_argument("--seeds", type=int, default=3, help="number of seeds (1-{})".format(len(SEEDS)))
     p.add_argument("--np", type=int, default=2, help="MPI ranks per run")
+    p.add_argument("--restart-every", type=int, default=None,
+                   help="steps between the restart files of a run's shear stage (default: 100000 for "
+                        "the paper scene, about 30 min of it; none for demo and tiny)")
     p.add_argument("--liggghts", default=os.path.join(ROOT, "build", "liggghts"))
     p.add_argument("--runs", default=os.path.join(ROOT, "runs", "paper"), help="dumps and packings")
     p.add_argument("--results", default=os.path.join(ROOT, "results", "paper"), help="what is committed")
@@ -148,6 +209,8 @@ def parse(argv=None):
     if unknown:
         p.error("unknown case(s) {}; cases: {}".format(", ".join(unknown), ", ".join(BY_NAME)))
     args.case_list = [BY_NAME[n] for n in names]
+    if args.restart_every is None:
+        args.restart_every = 100000 if args.scene == "paper" else 0
     args.liggghts, args.runs, args.results = (os.path.abspath(a) for a in (args.liggghts, args.runs, args.results))
     return args
 

@@ -13,8 +13,13 @@ DECK = os.path.join(INPUTS, "in.splitbottom")
 LOOP = re.compile(r"Loop time of ([\d.e+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
 
 
+def loops(text):
+    """(seconds, steps, atoms) of each `run` in LIGGGHTS' output."""
+    return [(float(t), int(s), int(n)) for t, _, s, n in LOOP.findall(text)]
+
+
 def run(liggghts, work, variables, nprocs=1):
     """Runs the deck with -var NAME VALUE for each of `variables` (stops with the output's tail
     if LIGGGHTS fails); returns (output, [(seconds, steps, atoms) of each run command])."""
     text = run_cases.run_deck(liggghts, DECK, dict({"here": INPUTS}, **variables), work, nprocs=nprocs).stdout
-    return text, [(float(t), int(s), int(n)) for t, _, s, n in LOOP.findall(text)]
+    return text, loops(text)

@@ -2,8 +2,9 @@
 #  - the style_<kind>_model.h lists that LIGGGHTS' Make.sh writes (one #include per model
 #    header that declares a <KIND>_MODEL(CONSTANT,name,id) line), from the installed headers plus
 #    the headers of this package;
-#  - the list of optimized template variants to register, minus those the installed library
-#    already has (read from its dynamic symbol table, so that no variant is registered twice).
+#  - the list of optimized template variants to register: all the variants the decks run are
+#    compiled by this build, with its flags, those the installed library has too (read from its
+#    dynamic symbol table, for the count printed) included: ours replace them.
 #
 # liggghts_generate_styles(
 #     LIGGGHTS_INCLUDE_DIR <dir> PLUGIN_DIR <dir> OUT_DIR <dir> LIBRARY <libliggghts.so>)
@@ -130,7 +131,10 @@ function(liggghts_generate_styles)
     set(normals HOOKE HOOKE_STIFFNESS HERTZ HERTZ_STIFFNESS)
     set(tangentials TANGENTIAL_NO_HISTORY TANGENTIAL_HISTORY)
     set(rollings ROLLING_OFF ROLLING_EPSD2)
-    set(groups ${plugin_cohesion_constants} COHESION_SJKR COHESION_SJKR2
+    # Every group is compiled here, the dry one (COHESION_OFF) and the library's own cohesion
+    # models included, so that all the variants a comparison runs come from one build (same
+    # compiler, flags and inlining); a variant the library already has is replaced.
+    set(groups COHESION_OFF ${plugin_cohesion_constants} COHESION_SJKR COHESION_SJKR2
                COHESION_EASO_CAPILLARY_VISCOUS LUDING)
 
     # Numeric ids for the comparison with the library's symbol names.
@@ -149,6 +153,8 @@ function(liggghts_generate_styles)
     set(sources "")
     set(total_pair 0)
     set(total_wall 0)
+    set(replaced_pair 0)
+    set(replaced_wall 0)
     foreach(group IN LISTS groups)
         if(group STREQUAL "LUDING")
             set(group_normals LUDING)
@@ -167,13 +173,15 @@ function(liggghts_generate_styles)
                 foreach(r IN LISTS rollings)
                     set(key "${_id_${n}},${_id_${t}},${_id_${cohesion}},${_id_${r}},${_id_SURFACE_DEFAULT}")
                     set(args "${n}, ${t}, ${cohesion}, ${r}, SURFACE_DEFAULT")
-                    if(NOT key IN_LIST have_pair)
-                        string(APPEND lines "WETGRAN_PAIR_VARIANT(${args})\n")
-                        math(EXPR total_pair "${total_pair} + 1")
+                    string(APPEND lines "WETGRAN_PAIR_VARIANT(${args})\n")
+                    string(APPEND lines "WETGRAN_WALL_VARIANT(${args})\n")
+                    math(EXPR total_pair "${total_pair} + 1")
+                    math(EXPR total_wall "${total_wall} + 1")
+                    if(key IN_LIST have_pair)
+                        math(EXPR replaced_pair "${replaced_pair} + 1")
                     endif()
-                    if(NOT key IN_LIST have_wall)
-                        string(APPEND lines "WETGRAN_WALL_VARIANT(${args})\n")
-                        math(EXPR total_wall "${total_wall} + 1")
+                    if(key IN_LIST have_wall)
+                        math(EXPR replaced_wall "${replaced_wall} + 1")
                     endif()
                 endforeach()
             endforeach()
@@ -189,10 +197,12 @@ function(liggghts_generate_styles)
                        "${ARG_OUT_DIR}/register_variants_${lower}.cpp" @ONLY)
         list(APPEND sources "${ARG_OUT_DIR}/register_variants_${lower}.cpp")
     endforeach()
-    message(STATUS "optimized contact variants to register: ${total_pair} pair, ${total_wall} wall")
+    message(STATUS "optimized contact variants to register: ${total_pair} pair, ${total_wall} wall "
+                   "(${replaced_pair} and ${replaced_wall} of them replace the library's)")
 
     # The same set in a deck's words, for the note printed when a combination runs unoptimized.
     set(_name_ROLLING_OFF off)
+    set(_name_COHESION_OFF off)
     set(described "")
     foreach(kind normals tangentials rollings groups)
         set(words "")

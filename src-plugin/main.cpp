@@ -1,6 +1,8 @@
 // The plugin-enabled `liggghts`: the stock LIGGGHTS driver (same command line, same output),
-// linked with this package's models, which register themselves during static initialization,
-// and with LIGGGHTS' generic contact model rebuilt to know them (installed once LAMMPS exists).
+// linked with this package's models (their names registered during static initialization),
+// the optimized contact variants compiled by this build (all of them, the library's own included,
+// registered once LAMMPS exists: register_variants.h) and LIGGGHTS' generic contact model
+// rebuilt to know our models.
 //
 // One difference on purpose: stdout is line-buffered. The stock binary's stdout is fully
 // buffered when piped or redirected, and Error::one() calls MPI_Abort, which kills the process
@@ -13,6 +15,7 @@
 #include "input.h"
 #include "signal_handling.h"
 #include "register_generic.h"
+#include "register_variants.h"
 #include "sector/install_sector.h"
 
 int main(int argc, char **argv)
@@ -32,6 +35,7 @@ int main(int argc, char **argv)
 
     MPI_Init(&argc, &argv);
     LAMMPS_NS::LAMMPS *lammps = new LAMMPS_NS::LAMMPS(argc, argv, MPI_COMM_WORLD);
+    Wetgran::registerOptimizedVariants();
     Wetgran::installGenericContactModel();
     Wetgran::installSector(lammps);
     lammps->input->file();

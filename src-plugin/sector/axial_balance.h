@@ -7,15 +7,24 @@
 #define WETGRAN_SECTOR_AXIAL_BALANCE_H
 
 #include <cstdio>
+#include <vector>
 
 namespace LAMMPS_NS { class LAMMPS; }
 
 namespace Wetgran {
-// Collective. No slab is made thinner than the neighbour skin (LIGGGHTS moves a grain by one
-// rank per re-neighbouring, and a grain moves at most half the skin in between). `report`:
+// Collective. Cuts the slabs at equal sums of the owned grains' `weights` (null: one each, i.e.
+// equal grain counts). No slab is made thinner than the neighbour skin (LIGGGHTS moves a grain by
+// one rank per re-neighbouring, and a grain moves at most half the skin in between). `report`:
 // where to print the cuts (null: nowhere). Returns false when it left the slabs as they were
 // (fewer grains than ranks, or a box too low for slabs of the skin's thickness).
-bool balanceSlabsAlongZ(LAMMPS_NS::LAMMPS *lmp, FILE *report);
+bool balanceSlabsAlongZ(LAMMPS_NS::LAMMPS *lmp, FILE *report, const double *weights = 0);
+
+// The work of each owned grain in the pair style's current neighbour list, in units of one
+// contact: 1 for the grain itself (integration, fixes, communication), 1 for each pair in
+// contact, 0.1 for each listed pair out of contact (a distance test). Grains at the bottom of a
+// bed carry more contacts than grains near its surface, so equal counts leave the lower slab
+// the slowest. Empty when the pair style has no list yet (before the first run).
+std::vector<double> grainWork(LAMMPS_NS::LAMMPS *lmp);
 }
 
 #endif

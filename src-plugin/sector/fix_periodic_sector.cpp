@@ -26,6 +26,8 @@
 #include "sector/history_layout.h"
 #include "sector/library_access.h"
 #include "sector/wall_history_names.h"
+#include "timer.h"
+#include "update.h"
 
 using namespace LAMMPS_NS;
 
@@ -56,7 +58,7 @@ const int MOVE_ROTATE = 2;
 } // namespace
 
 FixPeriodicSector::FixPeriodicSector(LAMMPS *lmp, int narg, char **arg)
-    : Fix(lmp, narg, arg), geometry_(0), mapHistory_(true), zbalance_(true), warned_(false), balanceReported_(false), crossings_(0.0), pairHistory_(0)
+    : Fix(lmp, narg, arg), geometry_(0), mapHistory_(true), zbalance_(true), warned_(false), balanceReported_(false), workReported_(false), nextBalance_(0), measuring_(false), crossings_(0.0), pairHistory_(0)
 {
     if (igroup != 0)
         error->all(FLERR, "fix periodic/sector: the group must be 'all' (the seam applies to every grain)");
@@ -181,6 +183,57 @@ void FixPeriodicSector::setup_pre_exchange()
 {
     if (!zbalance_ || comm->procgrid[2] < 2) return;
     if (Wetgran::balanceSlabsAlongZ(lmp, comm->me == 0 && !balanceReported_ ? screen : 0)) balanceReported_ = true;
+    measuring_ = false;  // LIGGGHTS resets its timers after the setup: measure from the first step on
+}
+
+// Equal grain counts are only a start: the work per grain grows with depth and with sliding
+// (the bottom of the shear band), and the lowest slab also holds the bottom walls. So each rank
+// measures its own work over an interval: its pair and neighbour-list time, which hold no
+// waiting, plus, per grain, the least time any rank spent outside them and outside
+// communication and output (the fixes: walls, integration; a rank that waits for another in a
+// fix's collective shows more there, so the least is the work). That work is spread over the
+// rank's grains in proportion to their contacts and listed pairs (grainWork), and the slabs are
+// cut again at equal sums: first after kFirstInterval steps, then every kInterval steps, at a
+// re-neighbouring.
+void FixPeriodicSector::pre_exchange()
+{
+    static const bigint kFirstInterval = 2000, kInterval = 10000;
+    if (!zbalance_ || comm->procgrid[2] < 2) return;
+    const double *clock = timer->array;
+    if (!measuring_) {
+        startMeasuring();
+        measuring_ = true;
+        nextBalance_ = update->ntimestep + kFirstInterval;
+        return;
+    }
+    if (update->ntimestep < nextBalance_) return;
+    const double wall = MPI_Wtime() - clock0_[0];
+    const double computed = clock[TIME_PAIR] - clock0_[1] + clock[TIME_NEIGHBOR] - clock0_[2];
+    const double rest = wall - computed - (clock[TIME_COMM] - clock0_[3]) - (clock[TIME_OUTPUT] - clock0_[4]);
+    double restPerGrain = atom->nlocal > 0 ? std::max(0.0, rest) / atom->nlocal : 1e300, least = 0.0;
+    MPI_Allreduce(&restPerGrain, &least, 1, MPI_DOUBLE, MPI_MIN, world);
+    if (least > 1e299) least = 0.0;
+    const double busy = computed + least * atom->nlocal;
+
+    std::vector<double> work = Wetgran::grainWork(lmp);
+    work.resize(atom->nlocal, 1.0);
+    double local = 0.0;
+    for (double w : work) local += w;
+    for (double &w : work) w *= local > 0.0 ? busy / local : 0.0;
+    if (Wetgran::balanceSlabsAlongZ(lmp, comm->me == 0 && !workReported_ ? screen : 0, work.data()))
+        workReported_ = true;
+    startMeasuring();
+    nextBalance_ = update->ntimestep + kInterval;
+}
+
+void FixPeriodicSector::startMeasuring()
+{
+    const double *clock = timer->array;
+    clock0_[0] = MPI_Wtime();
+    clock0_[1] = clock[TIME_PAIR];
+    clock0_[2] = clock[TIME_NEIGHBOR];
+    clock0_[3] = clock[TIME_COMM];
+    clock0_[4] = clock[TIME_OUTPUT];
 }
 
 void FixPeriodicSector::collectPrescribedMotions()
@@ -400,3 +453,4 @@ void FixPeriodicSector::restart(char *buf)
         }
     }
 }
+

@@ -29,7 +29,7 @@ public:
     virtual int setmask();
     virtual void init();
     virtual void setup_pre_exchange();
-    virtual void pre_exchange() {}
+    virtual void pre_exchange();
     virtual double compute_scalar();
     virtual void write_restart(FILE *fp);
     virtual void restart(char *buf);
@@ -59,11 +59,18 @@ private:
     void collectHistoryLayouts();
     void collectPrescribedMotions();
     void rotateGrain(int i, int sign);
+    void startMeasuring();
 
     Wetgran::SectorGeometry *geometry_;
     bool mapHistory_;
     bool zbalance_;
-    bool warned_, balanceReported_;   // each note once per fix, not at every run
+    bool warned_, balanceReported_, workReported_;   // each note once per fix, not at every run
+    // Re-cutting the slabs at equal measured work (pre_exchange): the step from which the next
+    // re-neighbouring does it, and this rank's clocks (wall, pair, neighbour, comm, output) when
+    // the measuring interval began.
+    bigint nextBalance_;
+    bool measuring_;
+    double clock0_[5];
     double crossings_;   // seam crossings of grains owned here, since the fix was defined
 
     class FixContactHistory *pairHistory_;

@@ -3,8 +3,10 @@ figure and the table from the runs, the table's numbers are those of the runs, a
 call runs nothing."""
 import json
 import os
+import signal
 import subprocess
 import sys
+import time
 
 import pandas as pd
 
@@ -17,11 +19,14 @@ FIGURES = ["fig2_force_overlap_linear_irreversible.png", "fig3_force_overlap_wil
            "builtins_force_overlap.png", "builtins_shear_band.png", "builtins_yield_locus.png"]
 
 
-def runner(liggghts, tmp_path):
-    command = [sys.executable, os.path.join(ROOT, "bench", "paper.py"), "--scene", "tiny",
-               "--cases", "dry,willett_42nl", "--seeds", "1", "--np", "1", "--liggghts", liggghts,
-               "--runs", str(tmp_path / "runs"), "--results", str(tmp_path / "results")]
-    run = subprocess.run(command, capture_output=True, text=True)
+def command(liggghts, tmp_path, cases="dry,willett_42nl", *extra):
+    return [sys.executable, os.path.join(ROOT, "bench", "paper.py"), "--scene", "tiny",
+            "--cases", cases, "--seeds", "1", "--np", "1", "--liggghts", liggghts,
+            "--runs", str(tmp_path / "runs"), "--results", str(tmp_path / "results")] + list(extra)
+
+
+def runner(liggghts, tmp_path, cases="dry,willett_42nl", *extra):
+    run = subprocess.run(command(liggghts, tmp_path, cases, *extra), capture_output=True, text=True)
     assert run.returncode == 0, run.stdout[-2000:] + run.stderr[-2000:]
     return run.stdout
 
@@ -46,3 +51,25 @@ def test_runner_writes_figures_and_table_and_skips_what_is_done(liggghts, tmp_pa
     assert (bridges["delta"] < 0).sum() > 0 and (bridges.loc[bridges["delta"] < 0, "f_n"] < 0).all()
     second = runner(liggghts, tmp_path)
     assert "2 runs, 2 done, 0 to run" in second and second.count("done before, skipped") == 2
+
+
+def test_a_run_cut_short_goes_on_from_its_restart_file(liggghts, tmp_path):
+    """The runner killed in the middle of a run's shear stage (as at the end of a session), then
+    started again: the run goes on from its newest restart file, its wall time adds the attempts."""
+    first = subprocess.Popen(command(liggghts, tmp_path, "dry", "--restart-every", "600"),
+                             stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT, start_new_session=True)
+    out = tmp_path / "runs" / "tiny" / "dry_s15485863"
+    deadline = time.time() + 300
+    while not (out / "restart.1").exists() and first.poll() is None and time.time() < deadline:
+        time.sleep(0.2)
+    assert first.poll() is None, "the run ended before it could be cut short"
+    os.killpg(first.pid, signal.SIGKILL)  # perhaps while restart.1 is written: then restart.0 serves
+    first.wait()
+    assert not (tmp_path / "results" / "tiny" / "runs" / "dry_s15485863" / "summary.json").exists()
+    second = runner(liggghts, tmp_path, "dry", "--restart-every", "600")
+    assert "dry seed 15485863: resuming from" in second and "(attempt 2)" in second
+    summary = json.load(open(tmp_path / "results" / "tiny" / "runs" / "dry_s15485863" / "summary.json"))
+    # the parts of both attempts cover the shear stage (2,472 steps; a part cut short is not counted)
+    assert summary["attempts"] == 2 and 2472 <= summary["shear_steps"] < 2472 + 600
+    attempts = json.load(open(str(out) + "_work/attempts.json"))
+    assert summary["wall_s"] == sum(a["wall_s"] for a in attempts) and attempts[0]["wall_s"] > 0

@@ -1,0 +1,226 @@
+#!/usr/bin/env python3
+"""Speed of the shear stage against LIGGGHTS' own dry loop, measured side by side on the same
+grains: the settled demo quarter (3,230 grains, 90 degree sector), timed as grain-steps per second.
+
+- `stock loop`: bench/decks/in.stock_loop, the packing's grains with the paper's contact law,
+  glued grains held still, primitive walls, nothing else; by the stock `liggghts` (its library's
+  compiled dry variant) and by ours (this build's variants, dry and Willett 42 nl).
+- `deck`: the shear stage of inputs/in.splitbottom from the same packing (meshes, rotation, glued
+  layers, periodic seam, thermo), dry and Willett 42 nl.
+Each on 1 and 2 MPI ranks, in interleaved rounds (this VM's speed drifts by up to 40%, so every
+ratio is taken within a round, then its median over the rounds). With --profile, a perf profile
+of the deck's dry shear stage on one rank, grouped by what the time is spent on.
+
+    /usr/bin/python3 bench/shear_speed.py [--packing P] [--rounds 3] [--steps 6000] [--profile]
+
+Writes bench/results/shear_speed.csv (every run), shear_speed_ratios.csv, shear_speed.png and
+.meta.json (and shear_speed_profile.csv).
+"""
+import argparse
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pandas as pd
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "bench"))
+sys.path.insert(0, os.path.join(ROOT, "inputs", "verify"))
+import benchmeta  # noqa: E402
+import run_cases  # noqa: E402
+import splitbottom_runs  # noqa: E402
+
+STOCK_DECK = os.path.join(ROOT, "bench", "decks", "in.stock_loop")
+STOCK_BINARY = "/usr/bin/liggghts"
+DEMO = {"R_i": 0.0147, "R_o": 0.050, "r_max": 1.467e-3}  # inputs/scenes/demo.in, in.splitbottom
+WILLETT = {"Vb": 42e-12}
+
+
+def packing_of(liggghts, path):
+    """The settled demo quarter (made by the deck once, as the main job does, if missing)."""
+    if not os.path.exists(path):
+        print("filling the demo quarter (about a minute) ->", path, flush=True)
+        work = os.path.join(ROOT, "runs", "bench_shear_speed")
+        splitbottom_runs.run(liggghts, work, {"fill": 2, "packing_dir": os.path.dirname(path),
+                                              "out": os.path.join(work, "fill"), "t_shear": 0.002,
+                                              "t_avg": 0.001, "dt_out": 0.001}, 2)
+    return path
+
+
+def packing_facts(path):
+    """(dt of the deck, box top that centres the bed's median height for a z cut)."""
+    text = open(path).read()
+    zlo = float(re.search(r"([-\d.e+]+) [-\d.e+]+ zlo zhi", text).group(1))
+    atoms = text[text.index("Atoms"):text.index("Velocities")].splitlines()[2:]
+    z = np.array([float(line.split()[6]) for line in atoms if line.strip()])
+    return 2 * np.median(z) - zlo
+
+
+def stock_loop(binary, packing, ztop, dt, steps, nprocs, model):
+    work = os.path.join(ROOT, "runs", "bench_shear_speed", "stock")
+    variables = dict(DEMO, packing=packing, ztop=ztop, dt=dt, steps=steps, model=model,
+                     here=os.path.join(ROOT, "inputs"))
+    if model == "willett":
+        variables.update(WILLETT)
+    proc = run_cases.run_deck(binary, STOCK_DECK, variables, work, nprocs=nprocs)
+    return splitbottom_runs.loops(proc.stdout)[-1], proc.stdout
+
+
+def deck(liggghts, packing, t_shear, nprocs, model):
+    work = os.path.join(ROOT, "runs", "bench_shear_speed", "deck")
+    variables = dict(fill=0, packing=packing, out=os.path.join(work, "out"), model=model, t_shear=t_shear,
+                     t_avg=t_shear / 6, dt_out=t_shear / 6)
+    if model == "willett":
+        variables.update(WILLETT)
+    text, loops = splitbottom_runs.run(liggghts, work, variables, nprocs)
+    start = text.find("in.splitbottom: shearing")
+    return splitbottom_runs.loops(text[start:])[0], text  # before any output
+
+
+def deck_dt(r_min=0.733e-3, density=2000.0, kn=100.0, gamma_n=2e-3, dt_frac=50):
+    """The deck's time step (in.splitbottom): t_c / 50 of the smallest pair."""
+    m_eff = density * 4.0 / 3.0 * np.pi * r_min ** 3 / 2
+    return np.pi / np.sqrt(kn / m_eff - (gamma_n / (2 * m_eff)) ** 2) / dt_frac
+
+
+def profile(liggghts, packing, t_shear):
+    """perf record of the deck's dry shear on one rank; self time grouped by what it is for."""
+    if not shutil.which("perf"):
+        print("no perf (apt-get install linux-perf): no profile")
+        return None
+    work = os.path.join(ROOT, "runs", "bench_shear_speed", "profile")
+    os.makedirs(work, exist_ok=True)
+    data = os.path.join(work, "perf.data")
+    cmd = ["perf", "record", "-F", "999", "-o", data, liggghts, "-in", splitbottom_runs.DECK, "-log", "none",
+           "-var", "here", splitbottom_runs.INPUTS, "-var", "fill", "0", "-var", "packing", packing,
+           "-var", "out", os.path.join(work, "out"), "-var", "t_shear", str(t_shear),
+           "-var", "t_avg", str(t_shear / 6), "-var", "dt_out", str(t_shear / 6)]
+    subprocess.run(cmd, cwd=work, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True)
+    report = subprocess.run(["perf", "report", "-i", data, "--no-children", "--sort", "symbol", "--stdio"],
+                            capture_output=True, text=True).stdout
+    rows = []
+    for line in report.splitlines():
+        m = re.match(r"\s+([\d.]+)%\s+\[[.k]\]\s+(.*\S)", line)
+        if m:
+            rows.append((float(m.group(1)), m.group(2)))
+    groups = [("pair: contact models", r"ContactModels::(Normal|Tangential|Cohesion|Rolling|Surface)Model"),
+              ("pair: loop (Granular::compute_force)", r"PairStyles::Granular"),
+              ("mesh walls: contacts, history, neighbour lists",
+               r"FixWallGran|FixContactHistoryMesh|TriMesh|FixNeighlistMesh|resolve|memset"),
+              ("mesh walls: rotation (move/mesh)", r"rotate|MultiNodeMesh|MeshMover|GeneralContainer|vec_quat"),
+              ("integration, gravity, glued grains (fix move)", r"FixNVESphere|FixGravity|FixMove"),
+              ("neighbour lists, communication, seam",
+               r"Neighbor|NeighList|Comm|AtomVec|Domain|pack_|unpack_|Sector|Irregular"),
+              ("kernel, MPI, other", r".")]
+    totals = {name: 0.0 for name, _ in groups}
+    for share, symbol in rows:
+        for name, pattern in groups:
+            if re.search(pattern, symbol):
+                totals[name] += share
+                break
+    frame = pd.DataFrame({"what": list(totals), "percent": [round(v, 1) for v in totals.values()]})
+    print(frame.to_string(index=False))
+    return frame
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--packing", default=os.path.join(ROOT, "runs", "packings", "demo_sector90.data"))
+    p.add_argument("--liggghts", default=os.path.join(ROOT, "build", "liggghts"))
+    p.add_argument("--rounds", type=int, default=3)
+    p.add_argument("--steps", type=int, default=6000, help="timed steps of each run")
+    p.add_argument("--profile", action="store_true")
+    p.add_argument("--out", default=os.path.join(ROOT, "bench", "results"))
+    args = p.parse_args(argv)
+    started = time.time()
+    packing = os.path.abspath(packing_of(args.liggghts, args.packing))
+    ztop = packing_facts(packing)
+    dt = deck_dt()
+    t_shear = args.steps * dt * 6 / 5  # the first 5/6 of the stage come before any output: timed
+    configs = [("stock loop", "stock binary", "dry"), ("stock loop", "ours", "dry"), ("stock loop", "ours", "willett"),
+               ("deck", "ours", "dry"), ("deck", "ours", "willett")]
+    rows = []
+    for k in range(args.rounds):
+        for where, build, model in configs:
+            for nprocs in (1, 2):
+                if where == "deck":
+                    (seconds, steps, grains), _ = deck(args.liggghts, packing, t_shear, nprocs, model)
+                else:
+                    binary = STOCK_BINARY if build == "stock binary" else args.liggghts
+                    (seconds, steps, grains), _ = stock_loop(binary, packing, ztop, dt, args.steps, nprocs, model)
+                rows.append({"round": k, "where": where, "build": build, "model": model, "nprocs": nprocs,
+                             "seconds": seconds, "steps": steps, "grains": grains,
+                             "grain_steps_per_s": steps * grains / seconds})
+                print("round {} {:10s} {:12s} {:8s} {} rank(s): {:.2f} s, {:.3g} grain-steps/s".format(
+                    k, where, build, model, nprocs, seconds, rows[-1]["grain_steps_per_s"]), flush=True)
+    table = pd.DataFrame(rows)
+    table.to_csv(os.path.join(args.out, "shear_speed.csv"), index=False)
+
+    def rate(frame, where, build, model, nprocs):
+        sel = frame[(frame["where"] == where) & (frame["build"] == build) & (frame["model"] == model) &
+                    (frame["nprocs"] == nprocs)]
+        return float(sel["grain_steps_per_s"].iloc[0])
+
+    questions = [
+        ("deck dry / LIGGGHTS' dry loop (stock binary), cost per grain-step, 2 ranks (aim <= 1.5)",
+         lambda f: rate(f, "stock loop", "stock binary", "dry", 2) / rate(f, "deck", "ours", "dry", 2)),
+        ("the same, 1 rank",
+         lambda f: rate(f, "stock loop", "stock binary", "dry", 1) / rate(f, "deck", "ours", "dry", 1)),
+        ("deck Willett 42 nl / deck dry, cost, 2 ranks (aim <= 1.15)",
+         lambda f: rate(f, "deck", "ours", "dry", 2) / rate(f, "deck", "ours", "willett", 2)),
+        ("deck Willett 42 nl / deck dry, cost, 1 rank",
+         lambda f: rate(f, "deck", "ours", "dry", 1) / rate(f, "deck", "ours", "willett", 1)),
+        ("stock loop Willett 42 nl / dry, cost, 1 rank (one build)",
+         lambda f: rate(f, "stock loop", "ours", "dry", 1) / rate(f, "stock loop", "ours", "willett", 1)),
+        ("deck dry, speed-up 1 -> 2 ranks",
+         lambda f: rate(f, "deck", "ours", "dry", 2) / rate(f, "deck", "ours", "dry", 1)),
+        ("deck Willett 42 nl, speed-up 1 -> 2 ranks (aim >= 1.8)",
+         lambda f: rate(f, "deck", "ours", "willett", 2) / rate(f, "deck", "ours", "willett", 1)),
+        ("stock loop dry, speed-up 1 -> 2 ranks (stock binary)",
+         lambda f: rate(f, "stock loop", "stock binary", "dry", 2) / rate(f, "stock loop", "stock binary", "dry", 1)),
+        ("stock loop dry: our build's variant / the library's, speed, 1 rank",
+         lambda f: rate(f, "stock loop", "ours", "dry", 1) / rate(f, "stock loop", "stock binary", "dry", 1)),
+    ]
+    ratios = []
+    for question, ratio in questions:
+        per_round = [ratio(table[table["round"] == k]) for k in range(args.rounds)]
+        ratios.append({"ratio": question, "median": float(np.median(per_round)), "min": float(np.min(per_round)),
+                       "max": float(np.max(per_round))})
+    ratios = pd.DataFrame(ratios)
+    ratios.to_csv(os.path.join(args.out, "shear_speed_ratios.csv"), index=False, float_format="%.3f")
+    print(ratios.to_string(index=False))
+
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    best = table.groupby(["where", "build", "model", "nprocs"], sort=False)["grain_steps_per_s"].median().reset_index()
+    fig, ax = plt.subplots(figsize=(9, 4.8))
+    labels = ["{}\n{}, {}".format(w, b, m) for w, b, m in best[best["nprocs"] == 1][["where", "build", "model"]].values]
+    x = np.arange(len(labels))
+    for shift, nprocs in ((-0.2, 1), (0.2, 2)):
+        values = best[best["nprocs"] == nprocs]["grain_steps_per_s"].to_numpy() / 1e6
+        ax.bar(x + shift, values, 0.4, label="{} rank{}".format(nprocs, "s" if nprocs > 1 else ""))
+        for xi, v in zip(x + shift, values):
+            ax.text(xi, v, "{:.1f}".format(v), ha="center", va="bottom", fontsize=8)
+    ax.set_xticks(x)
+    ax.set_xticklabels(labels, fontsize=8)
+    ax.set_ylabel("million grain-steps per second (median of {} rounds)".format(args.rounds))
+    ax.set_title("shear stage against LIGGGHTS' own dry loop, demo quarter ({} grains, {} steps)".format(
+        int(table["grains"].iloc[0]), int(table["steps"].iloc[0])), fontsize=10)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(os.path.join(args.out, "shear_speed.png"), dpi=110)
+    if args.profile:
+        frame = profile(args.liggghts, packing, t_shear)
+        if frame is not None:
+            frame.to_csv(os.path.join(args.out, "shear_speed_profile.csv"), index=False)
+    benchmeta.write_meta(args.out, "shear_speed", started)
+    print("wrote", args.out)
+
+
+if __name__ == "__main__":
+    main()

@@ -34,6 +34,10 @@ STUDIES = [
     ("cg_width_study", "7. Coarse-graining width: the plateau", "cg_width_study.csv",
      ["kernel", "width_per_d", "spacing_m", "R_c_0.25H", "R_c_0.50H", "R_c_0.75H", "W_0.25H", "W_0.50H", "W_0.75H",
       "mu_m", "mu_m_err", "c", "c_err", "n_cells", "solid_fraction_bulk"], "cg_width_study.png"),
+    ("shear_speed", "8. The shear stage against LIGGGHTS' own dry loop", "shear_speed_ratios.csv", None,
+     "shear_speed.png"),
+    ("shear_speed_profile", "8b. Where the shear stage's time goes (perf, dry, one rank)", "shear_speed_profile.csv",
+     None, None),
 ]
 
 

@@ -70,10 +70,10 @@ def stock_loop(binary, packing, ztop, dt, steps, nprocs, model):
     return splitbottom_runs.loops(proc.stdout)[-1], proc.stdout
 
 
-def deck(liggghts, packing, t_shear, nprocs, model):
+def deck(liggghts, packing, t_shear, nprocs, model, **extra):
     work = os.path.join(ROOT, "runs", "bench_shear_speed", "deck")
     variables = dict(fill=0, packing=packing, out=os.path.join(work, "out"), model=model, t_shear=t_shear,
-                     t_avg=t_shear / 6, dt_out=t_shear / 6)
+                     t_avg=t_shear / 6, dt_out=t_shear / 6, **extra)
     if model == "willett":
         variables.update(WILLETT)
     text, loops = splitbottom_runs.run(liggghts, work, variables, nprocs)
@@ -134,20 +134,34 @@ def main(argv=None):
     p.add_argument("--rounds", type=int, default=3)
     p.add_argument("--steps", type=int, default=6000, help="timed steps of each run")
     p.add_argument("--profile", action="store_true")
+    p.add_argument("--before", help="a `liggghts` built from an earlier commit: its deck runs are added "
+                                    "(with the neighbour skin of then, 0.5 r_max), as `deck, before`")
     p.add_argument("--out", default=os.path.join(ROOT, "bench", "results"))
+    p.add_argument("--from-csv", action="store_true", help="no runs: ratios and figure from OUT/shear_speed.csv")
     args = p.parse_args(argv)
     started = time.time()
+    if args.from_csv:
+        table = pd.read_csv(os.path.join(args.out, "shear_speed.csv"))
+        args.rounds, args.before = int(table["round"].max()) + 1, (table["build"] == "before").any()
+        report(table, args)
+        return
+    args.liggghts = os.path.abspath(args.liggghts)
+    args.before = os.path.abspath(args.before) if args.before else None
     packing = os.path.abspath(packing_of(args.liggghts, args.packing))
     ztop = packing_facts(packing)
     dt = deck_dt()
     t_shear = args.steps * dt * 6 / 5  # the first 5/6 of the stage come before any output: timed
     configs = [("stock loop", "stock binary", "dry"), ("stock loop", "ours", "dry"), ("stock loop", "ours", "willett"),
                ("deck", "ours", "dry"), ("deck", "ours", "willett")]
+    if args.before:
+        configs += [("deck", "before", "dry"), ("deck", "before", "willett")]
     rows = []
     for k in range(args.rounds):
         for where, build, model in configs:
             for nprocs in (1, 2):
-                if where == "deck":
+                if where == "deck" and build == "before":
+                    (seconds, steps, grains), _ = deck(args.before, packing, t_shear, nprocs, model, skin_frac=0.5)
+                elif where == "deck":
                     (seconds, steps, grains), _ = deck(args.liggghts, packing, t_shear, nprocs, model)
                 else:
                     binary = STOCK_BINARY if build == "stock binary" else args.liggghts
@@ -159,35 +173,48 @@ def main(argv=None):
                     k, where, build, model, nprocs, seconds, rows[-1]["grain_steps_per_s"]), flush=True)
     table = pd.DataFrame(rows)
     table.to_csv(os.path.join(args.out, "shear_speed.csv"), index=False)
+    report(table, args)
+    if args.profile:
+        frame = profile(args.liggghts, packing, t_shear)
+        if frame is not None:
+            frame.to_csv(os.path.join(args.out, "shear_speed_profile.csv"), index=False)
+    benchmeta.write_meta(args.out, "shear_speed", started)
+    print("wrote", args.out)
 
-    def rate(frame, where, build, model, nprocs):
+
+def report(table, args):
+    """The ratios (shear_speed_ratios.csv) and the figure (shear_speed.png) from the runs."""
+
+    def rate(frame, key):
+        where, build, model, nprocs = key
         sel = frame[(frame["where"] == where) & (frame["build"] == build) & (frame["model"] == model) &
                     (frame["nprocs"] == nprocs)]
         return float(sel["grain_steps_per_s"].iloc[0])
 
+    # (question, faster, slower): the ratio is the rate of `faster` over the rate of `slower`,
+    # i.e. the cost of `slower` relative to `faster` (or a speed-up).
+    stock, ours = ("stock loop", "stock binary"), ("deck", "ours")
     questions = [
         ("deck dry / LIGGGHTS' dry loop (stock binary), cost per grain-step, 2 ranks (aim <= 1.5)",
-         lambda f: rate(f, "stock loop", "stock binary", "dry", 2) / rate(f, "deck", "ours", "dry", 2)),
-        ("the same, 1 rank",
-         lambda f: rate(f, "stock loop", "stock binary", "dry", 1) / rate(f, "deck", "ours", "dry", 1)),
-        ("deck Willett 42 nl / deck dry, cost, 2 ranks (aim <= 1.15)",
-         lambda f: rate(f, "deck", "ours", "dry", 2) / rate(f, "deck", "ours", "willett", 2)),
-        ("deck Willett 42 nl / deck dry, cost, 1 rank",
-         lambda f: rate(f, "deck", "ours", "dry", 1) / rate(f, "deck", "ours", "willett", 1)),
+         stock + ("dry", 2), ours + ("dry", 2)),
+        ("the same, 1 rank", stock + ("dry", 1), ours + ("dry", 1)),
+        ("deck Willett 42 nl / deck dry, cost, 2 ranks (aim <= 1.15)", ours + ("dry", 2), ours + ("willett", 2)),
+        ("deck Willett 42 nl / deck dry, cost, 1 rank", ours + ("dry", 1), ours + ("willett", 1)),
         ("stock loop Willett 42 nl / dry, cost, 1 rank (one build)",
-         lambda f: rate(f, "stock loop", "ours", "dry", 1) / rate(f, "stock loop", "ours", "willett", 1)),
-        ("deck dry, speed-up 1 -> 2 ranks",
-         lambda f: rate(f, "deck", "ours", "dry", 2) / rate(f, "deck", "ours", "dry", 1)),
-        ("deck Willett 42 nl, speed-up 1 -> 2 ranks (aim >= 1.8)",
-         lambda f: rate(f, "deck", "ours", "willett", 2) / rate(f, "deck", "ours", "willett", 1)),
-        ("stock loop dry, speed-up 1 -> 2 ranks (stock binary)",
-         lambda f: rate(f, "stock loop", "stock binary", "dry", 2) / rate(f, "stock loop", "stock binary", "dry", 1)),
+         ("stock loop", "ours", "dry", 1), ("stock loop", "ours", "willett", 1)),
+        ("deck dry, speed-up 1 -> 2 ranks", ours + ("dry", 2), ours + ("dry", 1)),
+        ("deck Willett 42 nl, speed-up 1 -> 2 ranks (aim >= 1.8)", ours + ("willett", 2), ours + ("willett", 1)),
+        ("stock loop dry, speed-up 1 -> 2 ranks (stock binary)", stock + ("dry", 2), stock + ("dry", 1)),
         ("stock loop dry: our build's variant / the library's, speed, 1 rank",
-         lambda f: rate(f, "stock loop", "ours", "dry", 1) / rate(f, "stock loop", "stock binary", "dry", 1)),
+         ("stock loop", "ours", "dry", 1), stock + ("dry", 1)),
     ]
+    if args.before:
+        questions += [("deck {}: now / before, speed, {} rank(s)".format(model, nprocs),
+                       ours + (model, nprocs), ("deck", "before", model, nprocs))
+                      for nprocs in (2, 1) for model in ("dry", "willett")]
     ratios = []
-    for question, ratio in questions:
-        per_round = [ratio(table[table["round"] == k]) for k in range(args.rounds)]
+    for question, faster, slower in questions:
+        per_round = [rate(f, faster) / rate(f, slower) for f in (table[table["round"] == k] for k in range(args.rounds))]
         ratios.append({"ratio": question, "median": float(np.median(per_round)), "min": float(np.min(per_round)),
                        "max": float(np.max(per_round))})
     ratios = pd.DataFrame(ratios)
@@ -214,12 +241,6 @@ def main(argv=None):
     ax.legend()
     fig.tight_layout()
     fig.savefig(os.path.join(args.out, "shear_speed.png"), dpi=110)
-    if args.profile:
-        frame = profile(args.liggghts, packing, t_shear)
-        if frame is not None:
-            frame.to_csv(os.path.join(args.out, "shear_speed_profile.csv"), index=False)
-    benchmeta.write_meta(args.out, "shear_speed", started)
-    print("wrote", args.out)
 
 
 if __name__ == "__main__":

@@ -18,7 +18,7 @@ namespace {
 const int BINS = 4096; // resolution of the axial grain histogram
 }
 
-bool Wetgran::balanceSlabsAlongZ(LAMMPS_NS::LAMMPS *lmp, FILE *report, const double *weights)
+bool Wetgran::balanceSlabsAlongZ(LAMMPS_NS::LAMMPS *lmp, FILE *report, const double *weights, bool midRun)
 {
     LAMMPS_NS::Comm *comm = lmp->comm;
     LAMMPS_NS::Domain *domain = lmp->domain;
@@ -55,6 +55,10 @@ bool Wetgran::balanceSlabsAlongZ(LAMMPS_NS::LAMMPS *lmp, FILE *report, const dou
     domain->set_local_box();
     LAMMPS_NS::Irregular irregular(lmp);
     irregular.migrate_atoms();
+    if (midRun) {
+        comm->setup();
+        lmp->neighbor->setup_bins();
+    }
     if (report) {
         fprintf(report, "fix periodic/sector: slabs along z cut at equal %s, first:",
                 weights ? "measured work (re-cut as the run goes)" : "grain counts (at run start)");

@@ -17,7 +17,11 @@ namespace Wetgran {
 // one rank per re-neighbouring, and a grain moves at most half the skin in between). `report`:
 // where to print the cuts (null: nowhere). Returns false when it left the slabs as they were
 // (fewer grains than ranks, or a box too low for slabs of the skin's thickness).
-bool balanceSlabsAlongZ(LAMMPS_NS::LAMMPS *lmp, FILE *report, const double *weights = 0);
+// Between runs (setup_pre_exchange) LIGGGHTS' run setup then sets up communication and neighbour
+// bins for the new slabs; during a run (`midRun`, from pre_exchange) this does it, as a change of
+// the box would (Verlet: comm->setup(), neighbor->setup_bins()), so that the re-neighbouring that
+// follows bins every grain of the new slab.
+bool balanceSlabsAlongZ(LAMMPS_NS::LAMMPS *lmp, FILE *report, const double *weights = 0, bool midRun = false);
 
 // The work of each owned grain in the pair style's current neighbour list, in units of one
 // contact: 1 for the grain itself (integration, fixes, communication), 1 for each pair in

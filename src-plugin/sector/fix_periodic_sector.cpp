@@ -220,7 +220,7 @@ void FixPeriodicSector::pre_exchange()
     double local = 0.0;
     for (double w : work) local += w;
     for (double &w : work) w *= local > 0.0 ? busy / local : 0.0;
-    if (Wetgran::balanceSlabsAlongZ(lmp, comm->me == 0 && !workReported_ ? screen : 0, work.data()))
+    if (Wetgran::balanceSlabsAlongZ(lmp, comm->me == 0 && !workReported_ ? screen : 0, work.data(), true))
         workReported_ = true;
     startMeasuring();
     nextBalance_ = update->ntimestep + kInterval;

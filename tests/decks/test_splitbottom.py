@@ -154,7 +154,7 @@ def test_resumed_run_goes_on_as_the_uninterrupted_one(liggghts, sector_packing):
     """-var restart_every / -var resume: a run cut short goes on from its last restart file.
     The tiny quarter on 2 ranks, restart files every 618 steps (one output interval), resumed
     from the one at step 1854 (restart.0: 618, 1236, 1854 in turn): at that step the resumed run
-    holds the same grains in the same state as the uninterrupted run; at the end they agree to
+    holds the same grains in the same state as the uninterrupted run (to the dumps' 6 digits); at the end they agree to
     what one step's tangential force on the rotating meshes leaves (LIGGGHTS keeps no mesh
     velocity in its restart files), far below the grains' motion."""
     work, n_grains = sector_packing
@@ -167,14 +167,29 @@ def test_resumed_run_goes_on_as_the_uninterrupted_one(liggghts, sector_packing):
     assert [os.path.basename(p) for p in snapshots(str(resumed), "particles")] == \
         ["particles.1854.dump", "particles.2472.dump"]
     assert json.load(open(resumed / "run_info.json"))["window"] == json.load(open(full / "run_info.json"))["window"]
-    for step, tolerance in ((1854, 0.0), (2472, 1e-4)):
-        a, b = (read.read_dump(str(d / "particles.{}.dump".format(step))).sort_values("id") for d in (full, resumed))
+    # dumps hold 6 digits: a grain mapped through the seam matches to its last digit (1e-7 m)
+    for step, tolerance in ((1854, 1e-6), (2472, 1e-4)):
+        a, b = (into_sector(read.read_dump(str(d / "particles.{}.dump".format(step))).sort_values("id"), 90)
+                for d in (full, resumed))
         assert list(a["id"]) == list(b["id"])
         moved = np.abs(a[["x", "y", "z"]].to_numpy() - b[["x", "y", "z"]].to_numpy()).max()
         assert moved <= tolerance, (step, moved)
         if step == 1854:
-            for columns in (["vx", "vy", "vz"], ["omegax", "omegay", "omegaz"]):
-                assert np.array_equal(a[columns].to_numpy(), b[columns].to_numpy()), columns
+            for columns, digits in ((["vx", "vy", "vz"], 1e-5), (["omegax", "omegay", "omegaz"], 1e-3)):
+                assert np.abs(a[columns].to_numpy() - b[columns].to_numpy()).max() <= digits, columns
+
+
+def into_sector(frame, degrees):
+    """Grains turned into [0, degrees) about z, positions and vectors (write_restart maps a grain
+    that has just crossed the seam, up to half the skin beyond it, through the seam: the same
+    state)."""
+    turns = np.floor(np.degrees(np.arctan2(frame["y"], frame["x"])) / degrees)
+    angle = -np.radians(degrees) * turns
+    c, s = np.cos(angle), np.sin(angle)
+    frame = frame.copy()
+    for x, y in (("x", "y"), ("vx", "vy"), ("omegax", "omegay")):
+        frame[x], frame[y] = c * frame[x] - s * frame[y], s * frame[x] + c * frame[y]
+    return frame
 
 
 @pytest.fixture(scope="module")

@@ -49,6 +49,7 @@ def packing(liggghts, tmp_path_factory):
     output = run_splitbottom(liggghts, work, scene="tiny", model="dry", out=work / "fill_run",
                              packing_dir=work / "packings")
     assert "packing written to" in output
+    assert "grains missing after the filling" not in output  # none inserted short or bounced out
     n_grains = int(re.search(r"(\d+) atoms\n", open(work / "packings" / "tiny_sector0.data").read()).group(1))
     return work, n_grains
 

@@ -16,7 +16,8 @@ every case. A run's wall time is the sum over its attempts.
 The dumps stay in RUNS (default runs/paper, not committed); what each run leaves in RESULTS
 (summary.json, fields.csv, a sample of its contacts) is small and is what the report reads, so
 the report can be regenerated without the dumps (RESULTS default: results/paper, committed).
-Progress: one line per run with its wall time and headline numbers, and the series' ETA.
+Progress: every 10 minutes a line on the run under way (filling, or the shear's percentage and
+ETA), one line per run with its wall time and headline numbers, and the series' ETA.
 """
 import argparse
 import json
@@ -122,6 +123,39 @@ def attempts_so_far(work):
     return attempts
 
 
+class Progress:
+    """Prints a run's progress from LIGGGHTS' thermo lines: the filling's simulated time, then
+    the shear's percentage done, every `every` seconds of wall time, with the shear's ETA."""
+    FILL = re.compile(r"^\s+(\d+)\s+([-\d.e+]+)\s+(\d+)\s+([-\d.e+]+)\s*$")
+    SHEAR = re.compile(r"^\s+(\d+)\s+([-\d.e+]+)\s+([-\d.e+]+)\s+\d+\s+\d+\s+[-\d.e+]+\s*$")
+
+    def __init__(self, name, every=600.0):
+        self.name, self.every, self.start = name, every, time.time()
+        self.last, self.first = self.start, None
+
+    def __call__(self, line):
+        now = time.time()
+        shear = self.SHEAR.match(line)
+        if "in.splitbottom:" in line and ("settled" in line or "resuming" in line or "done" in line):
+            print("paper: {}: {}".format(self.name, line.strip().split("in.splitbottom: ", 1)[1]), flush=True)
+        if now - self.last < self.every:
+            return
+        fill = None if shear else self.FILL.match(line)
+        if shear:
+            pct = float(shear.group(3))
+            if self.first is None:
+                self.first = (now, pct)
+            rate = (pct - self.first[1]) / (now - self.first[0]) if now > self.first[0] else 0.0
+            eta = "ETA {:.0f} min".format((100.0 - pct) / rate / 60) if rate > 0 else "ETA unknown"
+            print("paper: {}: shear {:.1f}% done (t = {:.3f} s), {:.0f} min in, {}".format(
+                self.name, pct, float(shear.group(2)), (now - self.start) / 60, eta), flush=True)
+            self.last = now
+        elif fill:
+            print("paper: {}: filling, t = {:.3f} s, {:.0f} min in".format(
+                self.name, float(fill.group(2)), (now - self.start) / 60), flush=True)
+            self.last = now
+
+
 def run_one(args, case, seed):
     """One run: LIGGGHTS (the seed's packing filled by its first case), postproc, the results.
     A run cut short goes on from its newest restart file (written every --restart-every steps)."""
@@ -144,7 +178,8 @@ def run_one(args, case, seed):
         attempts.append({"start": time.time(), "resumed_from": restart})
         json.dump(attempts, open(os.path.join(work, "attempts.json"), "w"), indent=1)
         try:
-            text, _ = splitbottom_runs.run(args.liggghts, work, variables, args.np)
+            text, _ = splitbottom_runs.run(args.liggghts, work, variables, args.np,
+                                           on_line=Progress("{} seed {}".format(case.name, seed), args.progress_every))
             break
         except RuntimeError as failed:
             unreadable = restart and "resuming the shear stage" in str(failed) and "Setting up run" not in str(failed)
@@ -192,6 +227,8 @@ def parse(argv=None):
     p.add_argument("--cases", default="all", help="comma-separated case names (see --list), or all")
     p.add_argument("--seeds", type=int, default=3, help="number of seeds (1-{})".format(len(SEEDS)))
     p.add_argument("--np", type=int, default=2, help="MPI ranks per run")
+    p.add_argument("--progress-every", type=float, default=600.0,
+                   help="seconds between the progress lines of a run (default 600)")
     p.add_argument("--restart-every", type=int, default=None,
                    help="steps between the restart files of a run's shear stage (default: 100000 for "
                         "the paper scene, about 30 min of it; none for demo and tiny)")

@@ -18,8 +18,10 @@ def loops(text):
     return [(float(t), int(s), int(n)) for t, _, s, n in LOOP.findall(text)]
 
 
-def run(liggghts, work, variables, nprocs=1):
+def run(liggghts, work, variables, nprocs=1, on_line=None):
     """Runs the deck with -var NAME VALUE for each of `variables` (stops with the output's tail
-    if LIGGGHTS fails); returns (output, [(seconds, steps, atoms) of each run command])."""
-    text = run_cases.run_deck(liggghts, DECK, dict({"here": INPUTS}, **variables), work, nprocs=nprocs).stdout
+    if LIGGGHTS fails); returns (output, [(seconds, steps, atoms) of each run command]).
+    on_line: called with each line of LIGGGHTS' output as it comes."""
+    text = run_cases.run_deck(liggghts, DECK, dict({"here": INPUTS}, **variables), work, nprocs=nprocs,
+                              on_line=on_line).stdout
     return text, loops(text)

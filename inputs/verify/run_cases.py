@@ -66,8 +66,9 @@ def mpi_env():
     return env
 
 
-def run_deck(liggghts, deck, variables, workdir, nprocs=1, check=True):
-    """Runs one deck; returns the CompletedProcess (stdout and stderr together in .stdout)."""
+def run_deck(liggghts, deck, variables, workdir, nprocs=1, check=True, on_line=None):
+    """Runs one deck; returns the CompletedProcess (stdout and stderr together in .stdout).
+    on_line: called with each line of the output as it comes (progress of long runs)."""
     os.makedirs(workdir, exist_ok=True)
     cmd = [liggghts, "-in", os.path.join(HERE, deck), "-log", os.path.join(workdir, "log.liggghts")]
     for key, value in dict({"here": HERE}, **variables).items():
@@ -78,8 +79,17 @@ def run_deck(liggghts, deck, variables, workdir, nprocs=1, check=True):
         cmd = mpi_command(nprocs) + cmd
     # errors="replace": on one error in ten LIGGGHTS-PUBLIC appends a "tip of the day" read from
     # a destroyed std::string (Error::all, error_special.h), i.e. a line of random bytes.
-    proc = subprocess.run(cmd, cwd=workdir, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                          text=True, errors="replace", env=mpi_env())
+    if on_line is None:
+        proc = subprocess.run(cmd, cwd=workdir, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                              text=True, errors="replace", env=mpi_env())
+    else:
+        lines = []
+        with subprocess.Popen(cmd, cwd=workdir, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                              errors="replace", env=mpi_env()) as running:
+            for line in running.stdout:
+                lines.append(line)
+                on_line(line)
+        proc = subprocess.CompletedProcess(cmd, running.returncode, "".join(lines))
     if check and proc.returncode != 0:
         raise RuntimeError("{} failed ({}):\n{}".format(" ".join(cmd), proc.returncode,
                                                         proc.stdout[-3000:]))

@@ -38,6 +38,8 @@ STUDIES = [
      "shear_speed.png"),
     ("shear_speed_profile", "8b. Where the shear stage's time goes (perf, dry, one rank)", "shear_speed_profile.csv",
      None, None),
+    ("shear_speed_paper", "8c. The same at the paper's scale (37,000 grains)", "shear_speed_paper_ratios.csv", None,
+     "shear_speed_paper.png"),
 ]
 
 

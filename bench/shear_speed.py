@@ -13,8 +13,10 @@ of the deck's dry shear stage on one rank, grouped by what the time is spent on.
 
     /usr/bin/python3 bench/shear_speed.py [--packing P] [--rounds 3] [--steps 6000] [--profile]
 
+    /usr/bin/python3 bench/shear_speed.py --scene paper --rounds 1 --steps 2000
+
 Writes bench/results/shear_speed.csv (every run), shear_speed_ratios.csv, shear_speed.png and
-.meta.json (and shear_speed_profile.csv).
+.meta.json (and shear_speed_profile.csv); for the paper scene shear_speed_paper*.
 """
 import argparse
 import os
@@ -36,12 +38,17 @@ import splitbottom_runs  # noqa: E402
 
 STOCK_DECK = os.path.join(ROOT, "bench", "decks", "in.stock_loop")
 STOCK_BINARY = "/usr/bin/liggghts"
-DEMO = {"R_i": 0.0147, "R_o": 0.050, "r_max": 1.467e-3}  # inputs/scenes/demo.in, in.splitbottom
+# The cell of each scene (inputs/scenes/*.in) and the grains' largest radius (in.splitbottom).
+CELLS = {"demo": {"R_i": 0.0147, "R_o": 0.050, "r_max": 1.467e-3},
+         "paper": {"R_i": 0.0147, "R_o": 0.110, "r_max": 1.467e-3}}
 WILLETT = {"Vb": 42e-12}
 
 
 def packing_of(liggghts, path):
-    """The settled demo quarter (made by the deck once, as the main job does, if missing)."""
+    """The settled demo quarter (made by the deck once, as the main job does, if missing); the
+    paper quarter's must exist (bench/paper.py --scene paper fills it)."""
+    if not os.path.exists(path) and "paper" in path:
+        sys.exit("no paper packing at {}: bench/paper.py --scene paper makes it".format(path))
     if not os.path.exists(path):
         print("filling the demo quarter (about a minute) ->", path, flush=True)
         work = os.path.join(ROOT, "runs", "bench_shear_speed")
@@ -60,9 +67,9 @@ def packing_facts(path):
     return 2 * np.median(z) - zlo
 
 
-def stock_loop(binary, packing, ztop, dt, steps, nprocs, model):
+def stock_loop(binary, packing, ztop, dt, steps, nprocs, model, scene):
     work = os.path.join(ROOT, "runs", "bench_shear_speed", "stock")
-    variables = dict(DEMO, packing=packing, ztop=ztop, dt=dt, steps=steps, model=model,
+    variables = dict(CELLS[scene], packing=packing, ztop=ztop, dt=dt, steps=steps, model=model,
                      here=os.path.join(ROOT, "inputs"))
     if model == "willett":
         variables.update(WILLETT)
@@ -70,9 +77,9 @@ def stock_loop(binary, packing, ztop, dt, steps, nprocs, model):
     return splitbottom_runs.loops(proc.stdout)[-1], proc.stdout
 
 
-def deck(liggghts, packing, t_shear, nprocs, model, **extra):
+def deck(liggghts, packing, t_shear, nprocs, model, scene, **extra):
     work = os.path.join(ROOT, "runs", "bench_shear_speed", "deck")
-    variables = dict(fill=0, packing=packing, out=os.path.join(work, "out"), model=model, t_shear=t_shear,
+    variables = dict(scene=scene, fill=0, packing=packing, out=os.path.join(work, "out"), model=model, t_shear=t_shear,
                      t_avg=t_shear / 6, dt_out=t_shear / 6, **extra)
     if model == "willett":
         variables.update(WILLETT)
@@ -87,7 +94,7 @@ def deck_dt(r_min=0.733e-3, density=2000.0, kn=100.0, gamma_n=2e-3, dt_frac=50):
     return np.pi / np.sqrt(kn / m_eff - (gamma_n / (2 * m_eff)) ** 2) / dt_frac
 
 
-def profile(liggghts, packing, t_shear):
+def profile(liggghts, packing, t_shear, scene):
     """perf record of the deck's dry shear on one rank; self time grouped by what it is for."""
     if not shutil.which("perf"):
         print("no perf (apt-get install linux-perf): no profile")
@@ -96,7 +103,7 @@ def profile(liggghts, packing, t_shear):
     os.makedirs(work, exist_ok=True)
     data = os.path.join(work, "perf.data")
     cmd = ["perf", "record", "-F", "999", "-o", data, liggghts, "-in", splitbottom_runs.DECK, "-log", "none",
-           "-var", "here", splitbottom_runs.INPUTS, "-var", "fill", "0", "-var", "packing", packing,
+           "-var", "here", splitbottom_runs.INPUTS, "-var", "scene", scene, "-var", "fill", "0", "-var", "packing", packing,
            "-var", "out", os.path.join(work, "out"), "-var", "t_shear", str(t_shear),
            "-var", "t_avg", str(t_shear / 6), "-var", "dt_out", str(t_shear / 6)]
     subprocess.run(cmd, cwd=work, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True)
@@ -129,7 +136,10 @@ def profile(liggghts, packing, t_shear):
 
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--packing", default=os.path.join(ROOT, "runs", "packings", "demo_sector90.data"))
+    p.add_argument("--scene", choices=sorted(CELLS), default="demo",
+                   help="paper: the paper quarter (37,000 grains), its packing from bench/paper.py")
+    p.add_argument("--packing", help="the scene's settled quarter (default: the main job's demo packing, "
+                                     "or the paper series' first)")
     p.add_argument("--liggghts", default=os.path.join(ROOT, "build", "liggghts"))
     p.add_argument("--rounds", type=int, default=3)
     p.add_argument("--steps", type=int, default=6000, help="timed steps of each run")
@@ -140,8 +150,12 @@ def main(argv=None):
     p.add_argument("--from-csv", action="store_true", help="no runs: ratios and figure from OUT/shear_speed.csv")
     args = p.parse_args(argv)
     started = time.time()
+    args.name = "shear_speed" if args.scene == "demo" else "shear_speed_" + args.scene
+    if args.packing is None:
+        args.packing = os.path.join(ROOT, "runs", "packings", "demo_sector90.data") if args.scene == "demo" else \
+            os.path.join(ROOT, "runs", "paper", "paper", "packings_s15485863", "paper_sector90.data")
     if args.from_csv:
-        table = pd.read_csv(os.path.join(args.out, "shear_speed.csv"))
+        table = pd.read_csv(os.path.join(args.out, args.name + ".csv"))
         args.rounds, args.before = int(table["round"].max()) + 1, (table["build"] == "before").any()
         report(table, args)
         return
@@ -160,25 +174,25 @@ def main(argv=None):
         for where, build, model in configs:
             for nprocs in (1, 2):
                 if where == "deck" and build == "before":
-                    (seconds, steps, grains), _ = deck(args.before, packing, t_shear, nprocs, model, skin_frac=0.5)
+                    (seconds, steps, grains), _ = deck(args.before, packing, t_shear, nprocs, model, args.scene, skin_frac=0.5)
                 elif where == "deck":
-                    (seconds, steps, grains), _ = deck(args.liggghts, packing, t_shear, nprocs, model)
+                    (seconds, steps, grains), _ = deck(args.liggghts, packing, t_shear, nprocs, model, args.scene)
                 else:
                     binary = STOCK_BINARY if build == "stock binary" else args.liggghts
-                    (seconds, steps, grains), _ = stock_loop(binary, packing, ztop, dt, args.steps, nprocs, model)
+                    (seconds, steps, grains), _ = stock_loop(binary, packing, ztop, dt, args.steps, nprocs, model, args.scene)
                 rows.append({"round": k, "where": where, "build": build, "model": model, "nprocs": nprocs,
                              "seconds": seconds, "steps": steps, "grains": grains,
                              "grain_steps_per_s": steps * grains / seconds})
                 print("round {} {:10s} {:12s} {:8s} {} rank(s): {:.2f} s, {:.3g} grain-steps/s".format(
                     k, where, build, model, nprocs, seconds, rows[-1]["grain_steps_per_s"]), flush=True)
     table = pd.DataFrame(rows)
-    table.to_csv(os.path.join(args.out, "shear_speed.csv"), index=False)
+    table.to_csv(os.path.join(args.out, args.name + ".csv"), index=False)
     report(table, args)
     if args.profile:
-        frame = profile(args.liggghts, packing, t_shear)
+        frame = profile(args.liggghts, packing, t_shear, args.scene)
         if frame is not None:
-            frame.to_csv(os.path.join(args.out, "shear_speed_profile.csv"), index=False)
-    benchmeta.write_meta(args.out, "shear_speed", started)
+            frame.to_csv(os.path.join(args.out, args.name + "_profile.csv"), index=False)
+    benchmeta.write_meta(args.out, args.name, started)
     print("wrote", args.out)
 
 
@@ -218,7 +232,7 @@ def report(table, args):
         ratios.append({"ratio": question, "median": float(np.median(per_round)), "min": float(np.min(per_round)),
                        "max": float(np.max(per_round))})
     ratios = pd.DataFrame(ratios)
-    ratios.to_csv(os.path.join(args.out, "shear_speed_ratios.csv"), index=False, float_format="%.3f")
+    ratios.to_csv(os.path.join(args.out, args.name + "_ratios.csv"), index=False, float_format="%.3f")
     print(ratios.to_string(index=False))
 
     import matplotlib
@@ -236,11 +250,11 @@ def report(table, args):
     ax.set_xticks(x)
     ax.set_xticklabels(labels, fontsize=8)
     ax.set_ylabel("million grain-steps per second (median of {} rounds)".format(args.rounds))
-    ax.set_title("shear stage against LIGGGHTS' own dry loop, demo quarter ({} grains, {} steps)".format(
-        int(table["grains"].iloc[0]), int(table["steps"].iloc[0])), fontsize=10)
+    ax.set_title("shear stage against LIGGGHTS' own dry loop, {} quarter ({} grains, {} steps)".format(
+        args.scene, int(table["grains"].iloc[0]), int(table["steps"].iloc[0])), fontsize=10)
     ax.legend()
     fig.tight_layout()
-    fig.savefig(os.path.join(args.out, "shear_speed.png"), dpi=110)
+    fig.savefig(os.path.join(args.out, args.name + ".png"), dpi=110)
 
 
 if __name__ == "__main__":

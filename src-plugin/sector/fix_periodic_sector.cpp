@@ -58,7 +58,7 @@ const int MOVE_ROTATE = 2;
 } // namespace
 
 FixPeriodicSector::FixPeriodicSector(LAMMPS *lmp, int narg, char **arg)
-    : Fix(lmp, narg, arg), geometry_(0), mapHistory_(true), zbalance_(true), warned_(false), balanceReported_(false), workReported_(false), nextBalance_(0), measuring_(false), crossings_(0.0), pairHistory_(0)
+    : Fix(lmp, narg, arg), geometry_(0), mapHistory_(true), zbalance_(true), zbalanceWork_(false), warned_(false), balanceReported_(false), workReported_(false), nextBalance_(0), measuring_(false), crossings_(0.0), pairHistory_(0)
 {
     if (igroup != 0)
         error->all(FLERR, "fix periodic/sector: the group must be 'all' (the seam applies to every grain)");
@@ -117,7 +117,8 @@ void FixPeriodicSector::parse(int narg, char **arg)
             haveInner = true;
             iarg += 2;
         } else if (strcmp(key, "zbalance") == 0 && remaining >= 1) {
-            zbalance_ = yesNo(key, arg[iarg + 1]);
+            zbalanceWork_ = strcmp(arg[iarg + 1], "work") == 0;
+            zbalance_ = zbalanceWork_ || yesNo(key, arg[iarg + 1], "yes, no or work");
             iarg += 2;
         } else if (strcmp(key, "map_history") == 0 && remaining >= 1) {
             mapHistory_ = yesNo(key, arg[iarg + 1]);
@@ -125,7 +126,7 @@ void FixPeriodicSector::parse(int narg, char **arg)
         } else {
             char msg[256];
             snprintf(msg, sizeof(msg), "fix periodic/sector: unknown keyword or missing value at '%s' "
-                     "(expected axis z, center cx cy, start A, angle B, inner R, zbalance yes|no, map_history yes|no)", key);
+                     "(expected axis z, center cx cy, start A, angle B, inner R, zbalance yes|no|work, map_history yes|no)", key);
             error->all(FLERR, msg);
         }
     }
@@ -140,12 +141,12 @@ void FixPeriodicSector::parse(int narg, char **arg)
     setGeometry(cx, cy, start, angle, rInner);
 }
 
-bool FixPeriodicSector::yesNo(const char *key, const char *value)
+bool FixPeriodicSector::yesNo(const char *key, const char *value, const char *allowed)
 {
     if (strcmp(value, "yes") == 0) return true;
     if (strcmp(value, "no") == 0) return false;
-    char msg[128];
-    snprintf(msg, sizeof(msg), "fix periodic/sector: %s must be yes or no (got '%s')", key, value);
+    char msg[160];
+    snprintf(msg, sizeof(msg), "fix periodic/sector: %s must be %s (got '%s')", key, allowed, value);
     error->all(FLERR, msg);
     return false;
 }
@@ -186,8 +187,10 @@ void FixPeriodicSector::setup_pre_exchange()
     measuring_ = false;  // LIGGGHTS resets its timers after the setup: measure from the first step on
 }
 
-// Equal grain counts are only a start: the work per grain grows with depth and with sliding
-// (the bottom of the shear band), and the lowest slab also holds the bottom walls. So each rank
+// `zbalance work`: equal grain counts are only a start: the work per grain grows with depth and
+// with sliding (the bottom of the shear band), and the lowest slab also holds the bottom walls.
+// Not the default: measured +5% and +8% in the demo quarter, -12% in the paper quarter, whose
+// start-up transient the first interval measures (doc/periodic_sector.md). So each rank
 // measures its own work over an interval: its pair and neighbour-list time, which hold no
 // waiting, plus, per grain, the least time any rank spent outside them and outside
 // communication and output (the fixes: walls, integration; a rank that waits for another in a
@@ -198,7 +201,7 @@ void FixPeriodicSector::setup_pre_exchange()
 void FixPeriodicSector::pre_exchange()
 {
     static const bigint kFirstInterval = 2000, kInterval = 10000;
-    if (!zbalance_ || comm->procgrid[2] < 2) return;
+    if (!zbalanceWork_ || comm->procgrid[2] < 2) return;
     const double *clock = timer->array;
     if (!measuring_) {
         startMeasuring();

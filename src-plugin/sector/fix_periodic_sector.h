@@ -1,7 +1,7 @@
 // fix periodic/sector: an angular periodic boundary about an axis parallel to z.
 //
 //   fix ID all periodic/sector axis z center cx cy start A angle B inner R
-//       [zbalance yes|no] [map_history yes|no]
+//       [zbalance yes|no|work] [map_history yes|no]
 //
 // Grains leaving through one face re-enter through the other with position, velocity, angular
 // velocity and the vector parts of their contact history (pair and primitive-wall tangential
@@ -53,7 +53,7 @@ private:
     };
 
     void parse(int narg, char **arg);
-    bool yesNo(const char *key, const char *value);
+    bool yesNo(const char *key, const char *value, const char *allowed = "yes or no");
     void setGeometry(double cx, double cy, double start, double angle, double rInner);
     void checkSetup();
     void collectHistoryLayouts();
@@ -63,7 +63,7 @@ private:
 
     Wetgran::SectorGeometry *geometry_;
     bool mapHistory_;
-    bool zbalance_;
+    bool zbalance_, zbalanceWork_;   // slabs at equal counts at each run start; and by measured work
     bool warned_, balanceReported_, workReported_;   // each note once per fix, not at every run
     // Re-cutting the slabs at equal measured work (pre_exchange): the step from which the next
     // re-neighbouring does it, and this rank's clocks (wall, pair, neighbour, comm, output) when

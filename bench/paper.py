@@ -102,9 +102,18 @@ def restart_files(out):
 
 def shear_loops(text):
     """(seconds, steps, grains) of the shear stage's runs in LIGGGHTS' output (one per part when
-    the stage writes restart files)."""
+    the stage writes restart files). A part that LIGGGHTS ended early on a signal (it writes a
+    "Forced restart" and stops, and its loop line still names the steps it was asked for) is
+    left out: its steps are run again from the last restart file."""
     start = text.find("in.splitbottom: shearing")
-    return splitbottom_runs.loops(text[start:]) if start >= 0 else []
+    if start < 0:
+        return []
+    parts, previous = [], start
+    for match in splitbottom_runs.LOOP.finditer(text, start):
+        if "Forced restart written" not in text[previous:match.start()]:
+            parts.append(splitbottom_runs.loops(match.group(0))[0])
+        previous = match.end()
+    return parts
 
 
 def attempts_so_far(work):

@@ -138,6 +138,8 @@ BAD = {
                    ("rolling_friction epsd2", "")], {}, 1, "needs 'newton off'"),
     "grain-inside-inner": ([(SEAM_FIX, SEAM_FIX.replace("${r_in}", "0.0296"))], {}, 1,
                            "inside inner = 0.0296 m"),
+    "zbalance-value": ([(SEAM_FIX, SEAM_FIX + " zbalance maybe")], {}, 1,
+                       "zbalance must be yes, no or work (got 'maybe')"),
 }
 
 

@@ -237,6 +237,18 @@ def test_sector_scene(liggghts, packing, sector_packing, model, nprocs):
         assert 0.45 < dense["solid_fraction"].median() < 0.7
 
 
+def test_slabs_recut_by_measured_work(liggghts, sector_packing):
+    """-var zbalance work on 2 ranks: the slabs are cut again 2,000 steps into the shear (the
+    comm and neighbour bins set up for the new slabs: without, the paper fill crashed in the
+    neighbour build); no grain is lost and the run ends."""
+    work, n_grains = sector_packing
+    out = work / "zbalance_work"
+    output = run_splitbottom(liggghts, work, nprocs=2, scene="tiny", model="dry", sector=90, fill=0, out=out,
+                             packing_dir=work / "packings", zbalance="work", t_shear=0.05, t_avg=0.01)
+    assert "slabs along z cut at equal measured work" in output and "in.splitbottom: done" in output
+    check_run(str(out), n_grains, min_ring=10)
+
+
 BAD = [
     ({"sector": 200}, "sector must be 0 or 360 (the full ring) or in (0, 180] degrees"),
     ({"seed": 32452843}, "seed must be a prime above 10000 other than the particle templates' seeds"),

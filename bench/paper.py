@@ -12,7 +12,8 @@ Resumable: a run whose results are in RESULTS/<scene>/runs/<case>_s<seed>/ is no
 so an interrupted series goes on where it stopped when started again; a run cut short goes on
 from its newest restart file (the paper scene writes one every 100,000 steps, --restart-every),
 or from its start when it has none; each seed's settled packing is kept in RUNS and reused by
-every case. A run's wall time is the sum over its attempts.
+every case. A run's wall time is the sum over its attempts. Runs that span working sessions
+belong outside the repository (`--runs /var/tmp/wetgran/paper`): a fresh clone has no runs/.
 The dumps stay in RUNS (default runs/paper, not committed); what each run leaves in RESULTS
 (summary.json, fields.csv, a sample of its contacts) is small and is what the report reads, so
 the report can be regenerated without the dumps (RESULTS default: results/paper, committed).

@@ -179,10 +179,11 @@ def run_one(args, case, seed):
     # the run from its start if neither can be read.
     candidates = (restart_files(out) if attempts else []) + [None]
     for k, restart in enumerate(candidates):
-        for key in ("resume", "restart_file"):
+        for key in ("resume", "restart_file", "restart_slot"):
             variables.pop(key, None)
         if restart:
-            variables.update(resume=1, restart_file=restart)
+            # the first file it writes is the other one: this one stays whole until that is
+            variables.update(resume=1, restart_file=restart, restart_slot=1 - int(restart[-1]))
             print("paper: {} seed {}: resuming from {} (attempt {})".format(case.name, seed, restart,
                                                                            len(attempts) + 1), flush=True)
         attempts.append({"start": time.time(), "resumed_from": restart})

@@ -101,22 +101,6 @@ def restart_files(out):
                   reverse=True)
 
 
-def shear_loops(text):
-    """(seconds, steps, grains) of the shear stage's runs in LIGGGHTS' output (one per part when
-    the stage writes restart files). A part that LIGGGHTS ended early on a signal (it writes a
-    "Forced restart" and stops, and its loop line still names the steps it was asked for) is
-    left out: its steps are run again from the last restart file."""
-    start = text.find("in.splitbottom: shearing")
-    if start < 0:
-        return []
-    parts, previous = [], start
-    for match in splitbottom_runs.LOOP.finditer(text, start):
-        if "Forced restart written" not in text[previous:match.start()]:
-            parts.append(splitbottom_runs.loops(match.group(0))[0])
-        previous = match.end()
-    return parts
-
-
 def attempts_so_far(work):
     """The earlier attempts of a run that was cut short (attempts.json in its work directory):
     their wall times (start to the last write of their log) and the shear parts they finished."""
@@ -129,7 +113,7 @@ def attempts_so_far(work):
         log = os.path.join(work, "log.attempt{}".format(k))
         if "wall_s" not in a and os.path.exists(log):
             a["wall_s"] = os.path.getmtime(log) - a["start"]
-            a["shear_loops"] = shear_loops(open(log, errors="replace").read())
+            a["shear_loops"] = splitbottom_runs.shear_loops(open(log, errors="replace").read())
     return attempts
 
 
@@ -199,7 +183,7 @@ def run_one(args, case, seed):
             print("paper: {} could not be read; trying {}".format(
                 restart, candidates[k + 1] or "the run from its start"), flush=True)
             attempts.pop()
-    attempts[-1].update(wall_s=time.time() - attempts[-1]["start"], shear_loops=shear_loops(text))
+    attempts[-1].update(wall_s=time.time() - attempts[-1]["start"], shear_loops=splitbottom_runs.shear_loops(text))
     json.dump(attempts, open(os.path.join(work, "attempts.json"), "w"), indent=1)
     wall = sum(a.get("wall_s", 0.0) for a in attempts)
     loops = [loop for a in attempts for loop in a.get("shear_loops", [])]

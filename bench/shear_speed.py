@@ -83,9 +83,8 @@ def deck(liggghts, packing, t_shear, nprocs, model, scene, **extra):
                      t_avg=t_shear / 6, dt_out=t_shear / 6, **extra)
     if model == "willett":
         variables.update(WILLETT)
-    text, loops = splitbottom_runs.run(liggghts, work, variables, nprocs)
-    start = text.find("in.splitbottom: shearing")
-    return splitbottom_runs.loops(text[start:])[0], text  # before any output
+    text, _ = splitbottom_runs.run(liggghts, work, variables, nprocs)
+    return splitbottom_runs.shear_loops(text)[0], text  # before any output
 
 
 def deck_dt(r_min=0.733e-3, density=2000.0, kn=100.0, gamma_n=2e-3, dt_frac=50):

@@ -18,6 +18,23 @@ def loops(text):
     return [(float(t), int(s), int(n)) for t, _, s, n in LOOP.findall(text)]
 
 
+def shear_loops(text):
+    """(seconds, steps, atoms) of the deck's shear-stage runs (one per part when the stage writes
+    restart files). A part that LIGGGHTS ended early on a signal (it writes a "Forced restart"
+    and stops, and its loop line still names the steps it was asked for) is left out: its steps
+    are run again from the last restart file."""
+    start = text.find("in.splitbottom: shearing")
+    if start < 0:
+        return []
+    parts, previous = [], start
+    for match in LOOP.finditer(text, start):
+        if "Forced restart written" not in text[previous:match.start()]:
+            seconds, _, steps, atoms = match.groups()
+            parts.append((float(seconds), int(steps), int(atoms)))
+        previous = match.end()
+    return parts
+
+
 def run(liggghts, work, variables, nprocs=1, on_line=None):
     """Runs the deck with -var NAME VALUE for each of `variables` (stops with the output's tail
     if LIGGGHTS fails); returns (output, [(seconds, steps, atoms) of each run command]).

@@ -19,7 +19,8 @@ COHESION_MODEL(COHESION_WILLETT_CAPILLARY,willett/capillary,42)
 #include "cohesion_model_base.h"
 #include "global_properties.h"
 #include "laws/willett.h"
-#include "event_timing.h"
+#include "willett_bridge_force.h"
+#include "willett_properties.h"
 #include "cohesion_range.h"
 #include "property_checks.h"
 #include "normal_force.h"
@@ -31,11 +32,6 @@ namespace wetgran {
 inline MatrixProperty *createLiquidBridgeVolume(PropertyRegistry &registry, const char *caller, bool)
 {
     return MODEL_PARAMS::createPerTypePairProperty(registry, "liquidBridgeVolume", caller);
-}
-// Read in degrees without LIGGGHTS' own [0, 180] check: this style allows [0, 90) and says so.
-inline VectorProperty *createContactAngleDegrees(PropertyRegistry &registry, const char *caller, bool)
-{
-    return MODEL_PARAMS::createPerTypeProperty(registry, "contactAngle", caller);
 }
 } // namespace wetgran
 
@@ -112,15 +108,8 @@ public:
         double *const h = &sidata.contact_history[bridgeOffset_];
         const bool formed = h[0] == 0.0;
         if (formed && !formBridge(sidata, h)) return;
-        double fn = -h[1];
-        if (eventCorrection_) {
-            using namespace wetgran::laws;
-            const WillettTouching touching = {h[1]};
-            const WillettOnGap onGap = {{h[1], h[2], h[3]}};
-            const double gap = sidata.r - sidata.radsum;
-            fn = formed ? wetgran::lawOverStepInContact(sidata, gap, update->dt, NoBond(), touching)
-                        : wetgran::lawOverStepInContact(sidata, gap, update->dt, onGap, touching);
-        }
+        const wetgran::laws::WillettBridge bridge = {h[1], h[2], h[3]};
+        const double fn = wetgran::willettTouchingForce(sidata, bridge, formed, eventCorrection_, update->dt);
         if (sidata.contact_flags) *sidata.contact_flags |= CONTACT_COHESION_MODEL;
 
         if (tangentialReduce_) sidata.Fn += fn;
@@ -137,25 +126,18 @@ public:
             if (scdata.contact_flags) *scdata.contact_flags &= ~CONTACT_COHESION_MODEL;
             return;
         }
-        using namespace wetgran::laws;
-        const WillettBridge bridge = {h[1], h[2], h[3]};
+        const wetgran::laws::WillettBridge bridge = {h[1], h[2], h[3]};
         const double r = std::sqrt(scdata.rsq);
         const double s = r - scdata.radsum;
-        double fn;
-        if (s > bridge.sCrit) {
+        bool ruptured;
+        const double fn = wetgran::willettGapForce(scdata, bridge, s, eventCorrection_, update->dt, ruptured);
+        if (ruptured) {
             h[0] = h[1] = h[2] = h[3] = 0.0;
             if (scdata.contact_flags) *scdata.contact_flags &= ~CONTACT_COHESION_MODEL;
-            if (!eventCorrection_) return;
-            const WillettOnGap onGap = {bridge};
-            fn = wetgran::lawOverStep(scdata, s, bridge.sCrit, update->dt, onGap, NoBond());
             if (fn == 0.0) return;
         } else {
             if (scdata.contact_flags) *scdata.contact_flags |= CONTACT_COHESION_MODEL;
             reachGuard_.check(lmp, kStyle, "rupture distance", bridge.sCrit, scdata, update->dt);
-            const WillettTouching touching = {bridge.fmax};
-            const WillettOnGap onGap = {bridge};
-            fn = eventCorrection_ ? wetgran::lawOverStep(scdata, s, 0.0, update->dt, touching, onGap)
-                                  : willettForce(bridge, s);
         }
         scdata.has_force_update = true;
         const double rinv = 1.0 / r;

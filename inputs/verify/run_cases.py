@@ -25,11 +25,14 @@ from postproc import cohesion_laws, force_curve  # noqa: E402
 # The paper's parameters (WCPT7 2014, secs. 4.3-5.1) and the decks' defaults.
 LINEAR_IRREVERSIBLE = {"cohesion": "linear_irreversible", "f0": 0.0013, "kc": 50.0}
 WILLETT = {"cohesion": "willett", "Vb": 42e-12, "gamma": 0.020, "theta": 20.0}
+# Liquid migration: bridges of at most Vmax from films of film_fraction times each grain's volume.
+WILLETT_MIGRATION = {"cohesion": "willett_migration", "Vmax": 42e-12, "Vmin": 0.0, "gamma": 0.020,
+                     "theta": 20.0, "film_fraction": 0.01}
 DECK_DEFAULTS = {"kn": 100.0, "r1": 1.0e-3, "r2": 1.0e-3, "dt": 1.0e-6}
 # Atom style, units and communication of every granular deck here (shared with the tests).
 GRANULAR_SETUP = os.path.join(ROOT, "inputs", "splitbottom", "setup.in")
 DECK_VARS = ("cohesion", "target", "r1", "r2", "kn", "dt", "f0", "kc", "Vb", "gamma", "theta",
-             "wall_type", "rolling")
+             "wall_type", "rolling", "Vmax", "Vmin", "film_fraction")
 
 
 def case(model, target, **overrides):

@@ -37,7 +37,8 @@ target_include_directories(wetgran_laws INTERFACE "${CMAKE_SOURCE_DIR}/src-plugi
 
 add_executable(liggghts
     src-plugin/main.cpp
-    src-plugin/fix_styles.cpp
+    src-plugin/run_time_styles.cpp
+    src-plugin/liquid/compute_liquid_migration.cpp
     src-plugin/liquid/fix_liquid_migration.cpp
     src-plugin/register_generic.cpp
     src-plugin/register_models.cpp

@@ -25,14 +25,19 @@ import splitbottom_runs  # noqa: E402
 
 CONFIGS = [("dry", {}), ("linear_irreversible", {}), ("willett", {"Vb": 4.2e-12}),
            ("willett", {"Vb": 42e-12}), ("willett", {"Vb": 130e-12}), ("sjkr", {}), ("easo", {}),
-           ("luding", {})]
+           ("luding", {}), ("willett_migration", {})]
+TWO_RANKS = ("dry", "willett_Vb42", "willett_migration")
 
 
-THERMO = re.compile(r"^\s+(\d+)\s+([-\d.e+]+)\s+([-\d.e+]+)\s+(\d+)\s+(\d+)\s+([-\d.e+]+)\s*$", re.M)
+def config_name(model, extra):
+    return model + "".join("_{}{:g}".format(k, v * 1e12) for k, v in extra.items())
+
+
+THERMO = re.compile(r"^\s+(\d+)\s+([-\d.e+]+)\s+([-\d.e+]+)\s+(\d+)\s+(\d+)\s+([-\d.e+]+)(?:\s+[-\d.e+]+)*\s*$", re.M)
 
 
 def run(liggghts, packing, work, model, extra, nprocs, t_shear, sector):
-    name = model + "".join("_{}{:g}".format(k, v * 1e12) for k, v in extra.items())
+    name = config_name(model, extra)
     out = os.path.join(work, "{}_np{}".format(name, nprocs))
     variables = dict(model=model, fill=0, packing=os.path.abspath(packing), out=out, t_shear=t_shear,
                      t_avg=t_shear / 2, dt_out=t_shear / 2, sector=sector, **extra)
@@ -57,17 +62,29 @@ def main(argv=None):
     p.add_argument("--rounds", type=int, default=2)
     p.add_argument("--t-shear", type=float, default=0.02)
     p.add_argument("--out", default=os.path.join(ROOT, "bench", "results"))
+    p.add_argument("--configs", default="all",
+                   help="comma-separated configurations (dry, willett_Vb42, willett_migration, ...; "
+                        "dry is always run: the ratios are to it)")
+    p.add_argument("--name", default="model_cost", help="stem of the files written")
     args = p.parse_args(argv)
+    configs = CONFIGS
+    if args.configs != "all":
+        wanted = set(args.configs.split(",")) | {"dry"}
+        configs = [c for c in CONFIGS if config_name(*c) in wanted]
+        unknown = wanted - {config_name(*c) for c in CONFIGS}
+        if unknown:
+            p.error("unknown configurations {} (known: {})".format(
+                ", ".join(sorted(unknown)), ", ".join(config_name(*c) for c in CONFIGS)))
     started = time.time()
     os.makedirs(args.out, exist_ok=True)
     work = os.path.join(ROOT, "runs", "bench_model_cost")  # dumps and meshes: not kept in git
     os.makedirs(work, exist_ok=True)
     rows = []
     for k in range(args.rounds):  # interleaved: every model once per round
-        for model, extra in CONFIGS:
+        for model, extra in configs:
             rows.append(dict(run(args.liggghts, args.packing, work, model, extra, 1, args.t_shear, args.sector), round=k))
             print("round {} {:24s} {:.2f} s".format(k, rows[-1]["config"], rows[-1]["seconds"]), flush=True)
-        for model, extra in (("dry", {}), ("willett", {"Vb": 42e-12})):
+        for model, extra in (c for c in configs if config_name(*c) in TWO_RANKS):
             rows.append(dict(run(args.liggghts, args.packing, work, model, extra, 2, args.t_shear, args.sector), round=k))
             print("round {} {:24s} {:.2f} s on 2 ranks".format(k, rows[-1]["config"], rows[-1]["seconds"]), flush=True)
     table = pd.DataFrame(rows)
@@ -87,8 +104,8 @@ def main(argv=None):
     # counts each pair once).
     best["ns_per_pair_step"] = 1e9 * best["seconds"] * best["nprocs"] / (
         best["steps"] * best["grains"] * best["neighbours_per_grain"])
-    table.to_csv(os.path.join(args.out, "model_cost_all.csv"), index=False)
-    best.to_csv(os.path.join(args.out, "model_cost.csv"), index=False)
+    table.to_csv(os.path.join(args.out, args.name + "_all.csv"), index=False)
+    best.to_csv(os.path.join(args.out, args.name + ".csv"), index=False)
     print(best.to_string(index=False))
 
     import matplotlib
@@ -105,8 +122,8 @@ def main(argv=None):
         int(one["grains"].iloc[0]), int(one["steps"].iloc[0]), args.rounds), fontsize=10)
     plt.setp(ax.get_xticklabels(), rotation=30, ha="right", fontsize=8)
     fig.tight_layout()
-    fig.savefig(os.path.join(args.out, "model_cost.png"), dpi=110)
-    benchmeta.write_meta(args.out, "model_cost", started)
+    fig.savefig(os.path.join(args.out, args.name + ".png"), dpi=110)
+    benchmeta.write_meta(args.out, args.name, started)
     print("wrote", args.out)
 
 

@@ -24,6 +24,7 @@ import argparse
 import json
 import os
 import re
+import shutil
 import subprocess
 import sys
 import time
@@ -34,7 +35,7 @@ import pandas as pd
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, ROOT)
 sys.path.insert(0, os.path.join(ROOT, "bench"))
-from postproc import cli, report  # noqa: E402
+from postproc import cli, liquid, report  # noqa: E402
 import paper_report  # noqa: E402
 import splitbottom_runs  # noqa: E402
 
@@ -55,6 +56,9 @@ CASES = [
     Case("willett_20nl", "willett", {"Vb": 20e-12}, "ours", "Willett bridge, V_b = 20 nl"),
     Case("willett_42nl", "willett", {"Vb": 42e-12}, "ours", "Willett bridge, V_b = 42 nl"),
     Case("willett_130nl", "willett", {"Vb": 130e-12}, "ours", "Willett bridge, V_b = 130 nl"),
+    Case("migration_42nl", "willett_migration", {"saturation": 0.034, "Vmax": 42e-12}, "ours",
+         "liquid migration: films of saturation 0.034 (about one 42 nl bridge per contact), bridges up to "
+         "42 nl that take their liquid from the films and give it back (models/willett_migration.in)"),
     Case("linear_irreversible", "linear_irreversible", {"f0": 0.0013, "kc": 50}, "ours",
          "f0 = 1.3 mN, k_c = 50 N/m: the adhesive energy of one unloading of a 42 nl bridge (paper)"),
     Case("sjkr", "sjkr", {}, "builtin", "equal adhesive stiffness: k_coh 2 pi R* = k_c = 50 N/m (models/sjkr.in)"),
@@ -63,7 +67,8 @@ CASES = [
 ]
 BY_NAME = {c.name: c for c in CASES}
 
-THERMO_PROBE = re.compile(r"^\s+\d+\s+[-\d.e+]+\s+[-\d.e+]+\s+\d+\s+\d+\s+([-\d.e+]+)\s*$", re.M)
+# step time pct atoms contacts drive-probe [the model's own columns, e.g. liquid migration's]
+THERMO_PROBE = re.compile(r"^\s+\d+\s+[-\d.e+]+\s+[-\d.e+]+\s+\d+\s+\d+\s+([-\d.e+]+)(?:\s+[-\d.e+]+)*\s*$", re.M)
 
 
 def run_dir(args, case, seed):
@@ -211,6 +216,10 @@ def run_one(args, case, seed):
         "postproc": {"dr": post_args.dr, "dz": post_args.dz, "kernel": post_args.kernel},
         "date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
     }
+    split = liquid.band_and_outside(result["fields"], band)
+    if split is not None:  # liquid migration: where the liquid is, and its log (small)
+        summary["liquid"] = split
+        shutil.copy(os.path.join(out, "liquid.txt"), os.path.join(directory, "liquid.txt"))
     with open(os.path.join(directory, "summary.json"), "w") as f:  # last: it marks the run done
         json.dump(summary, f, indent=1, default=float)
     return summary

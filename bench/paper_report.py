@@ -20,7 +20,7 @@ from postproc import fit, report  # noqa: E402
 HEIGHTS = (0.25, 0.5, 0.75)  # of the filling height H
 RATE_THRESHOLD = 0.08  # 1/s, the paper's
 COLOURS = {"dry": "black", "willett_4.2nl": "tab:blue", "willett_20nl": "tab:cyan", "willett_42nl": "tab:green",
-           "willett_130nl": "tab:red", "linear_irreversible": "tab:purple", "sjkr": "tab:orange", "easo": "tab:brown",
+           "willett_130nl": "tab:red", "migration_42nl": "tab:olive", "linear_irreversible": "tab:purple", "sjkr": "tab:orange", "easo": "tab:brown",
            "luding": "tab:pink"}
 
 

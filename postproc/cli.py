@@ -15,7 +15,7 @@ import numpy as np
 import pandas as pd
 
 from . import fields as fields_mod
-from . import fit, grid, plot, progress, read, report, vtk_out
+from . import fit, grid, liquid, plot, progress, read, report, vtk_out
 
 
 def parse(argv=None):
@@ -126,7 +126,8 @@ def coarse_grain(run_dir, args):
                            "in_masked_cells": float(np.nansum(np.where(table["density"].isna(), 1.0, 0.0)
                                                               * total.particle_sums[..., 0].ravel()) / total.n_snapshots)}
     return {"info": info, "grid": g, "psi_range": psi_range, "fields": table, "band": band, "locus": locus,
-            "contacts": last_contacts, "windows": windows if args.every is not None else None}
+            "contacts": last_contacts, "windows": windows if args.every is not None else None,
+            "run_dir": run_dir}
 
 
 def write_windows(result, out):
@@ -142,6 +143,17 @@ def write_windows(result, out):
                                             "W", "W_err"])
     evolution.to_csv(os.path.join(out, "band_evolution.csv"), index=False)
     plot.band_evolution(evolution, result["info"], os.path.join(out, "band_evolution.png"))
+    if "liquid" in result["fields"].columns:
+        rows = []
+        for k, (t_first, t_last, n, table, band) in enumerate(result["windows"]):
+            split = liquid.band_and_outside(table, band)
+            rows.append({"window": k, "t_first": t_first, "t_last": t_last, "n_snapshots": n,
+                         "saturation_band": (split["band"] or {}).get("saturation"),
+                         "saturation_outside": (split["outside"] or {}).get("saturation")})
+        windows = pd.DataFrame(rows)
+        windows.to_csv(os.path.join(out, "liquid_evolution.csv"), index=False)
+        plot.liquid_evolution(liquid.read_log(result["run_dir"]), windows, result["info"],
+                              os.path.join(out, "liquid_evolution.png"))
 
 
 def main(argv=None):
@@ -177,6 +189,12 @@ def main(argv=None):
                        "rate_threshold": args.rate_threshold, "min_samples": args.min_samples,
                        "mass_check": info["_mass_check"]},
         }
+        split = liquid.band_and_outside(table, band)
+        if split is not None:
+            summary["liquid"] = split
+            plot.liquid_maps(table, band, info, os.path.join(out, "liquid.png"), split)
+            if result["windows"] is None:
+                plot.liquid_evolution(liquid.read_log(run_dir), None, info, os.path.join(out, "liquid_evolution.png"))
         with open(os.path.join(out, "summary.json"), "w") as f:
             json.dump(summary, f, indent=2, default=float)
         with open(os.path.join(out, "summary.md"), "w") as f:

@@ -1,6 +1,9 @@
 """Continuum fields of a split-bottom run on an r-z grid, averaged over the angle and the time
 window (WCPT7 2014, section 3): solid fraction, density, cylindrical velocity, angular velocity,
-strain rate, stress (kinetic + contact), pressure, shear stress, viscosity, inertial number.
+strain rate, stress (kinetic + contact), pressure, shear stress, viscosity, inertial number; with
+liquid migration (dump columns f_liquidFilm, f_liquidBridges: cohesion willett/migration) also
+the liquid per volume in films and in bridges and the local saturation (liquid over pore volume).
+Each grain's liquid, film and its own shares of its bridges, is counted at its centre.
 
 Stress: sigma = (1/V) [ sum_grains m v'(x)v' + sum_contacts f (x) l ], compression positive,
 with v' the velocity relative to the local mean, f the force on the first grain of a contact and
@@ -15,6 +18,7 @@ import pandas as pd
 from . import kernel as compiled_kernel
 
 COMPONENTS = ("rr", "pp", "zz", "rp", "rz", "pz")
+LIQUID_COLUMNS = ("f_liquidFilm", "f_liquidBridges")  # m^3 per grain (fix liquid/migration)
 BRANCH_POINTS = 8
 
 
@@ -39,6 +43,7 @@ class CoarseGrainer:
         self.particle_sums = np.zeros(grid.shape + (13,))
         self.contact_sums = np.zeros(grid.shape + (6,))
         self.mass_in_range = 0.0  # sum over snapshots of the mass whose centre is on the grid
+        self.liquid_sums = None     # (film, bridges) per cell, when the dumps carry liquid
 
     def merge(self, other):
         """Adds the snapshots of another CoarseGrainer on the same grid (sums are additive)."""
@@ -48,6 +53,8 @@ class CoarseGrainer:
         self.contact_sums += other.contact_sums
         self.mass_in_range += other.mass_in_range
         self.n_snapshots += other.n_snapshots
+        if other.liquid_sums is not None:
+            self.liquid_sums = other.liquid_sums + (0.0 if self.liquid_sums is None else self.liquid_sums)
 
     def _in_sector(self, x, y):
         if self.psi_range is None:
@@ -55,8 +62,18 @@ class CoarseGrainer:
         psi = np.mod(np.arctan2(y, x) - self.psi_range[0], 2 * np.pi)
         return psi <= (self.psi_range[1] - self.psi_range[0])
 
+    def add_liquid(self, frame):
+        if LIQUID_COLUMNS[0] not in frame.columns:
+            return
+        x, y, z = (frame[c].to_numpy(dtype=float) for c in ("x", "y", "z"))
+        keep = self._in_sector(x, y)
+        values = frame[list(LIQUID_COLUMNS)].to_numpy(dtype=float)[keep]
+        sums = self.grid.deposit(np.hypot(x[keep], y[keep]), z[keep], values)
+        self.liquid_sums = sums if self.liquid_sums is None else self.liquid_sums + sums
+
     def add_particles(self, frame):
         g = self.grid
+        self.add_liquid(frame)
         if g.backend == "compiled":
             self.mass_in_range += compiled_kernel.load().deposit_grains(
                 self.particle_sums, frame[["x", "y", "z"]].to_numpy(dtype=float),
@@ -151,6 +168,12 @@ class CoarseGrainer:
             "strain_rate": strain_rate, "p": p, "tau": tau, "viscosity": viscosity,
             "inertial_number": inertial,
         }
+        if self.liquid_sums is not None:
+            liquid = self.liquid_sums / (vol * n)
+            columns["liquid_film"], columns["liquid_bridges"] = liquid[..., 0], liquid[..., 1]
+            columns["liquid"] = liquid[..., 0] + liquid[..., 1]
+            with np.errstate(invalid="ignore", divide="ignore"):
+                columns["saturation"] = columns["liquid"] / (1.0 - P[..., 10])
         for k, comp in enumerate(COMPONENTS):
             columns["sigma_" + comp] = stress[..., k]
             columns["sigma_contact_" + comp] = contact[..., k]

@@ -158,3 +158,66 @@ def band_evolution(evolution, info, path, n_heights=3):
     ax_r.set_title(title, fontsize=10)
     ax_r.legend(fontsize=8)
     _finish(fig, ax_w, "t [s]", "W [mm]", "width of the band (eq. 11), fit errors as bars", path)
+
+
+LIQUID_MAPS = [("liquid_film", "liquid in films per volume"), ("liquid_bridges", "liquid in bridges per volume"),
+               ("saturation", "saturation: liquid / pore volume")]
+
+
+def _band_lines(ax, band):
+    if len(band):
+        ax.plot(band["R_c"] * 1e3, band["z"] * 1e3, "w-", lw=2)
+        ax.plot((band["R_c"] - band["W"]) * 1e3, band["z"] * 1e3, "w--", lw=1)
+        ax.plot((band["R_c"] + band["W"]) * 1e3, band["z"] * 1e3, "w--", lw=1)
+
+
+def liquid_maps(fields, band, info, path, split=None):
+    """r-z maps of the liquid (liquid migration): in films, in bridges, the saturation; the shear
+    band (R_c, R_c +- W) drawn over them; `split` (postproc.liquid.band_and_outside) in the title."""
+    fig, axes = plt.subplots(1, 3, figsize=(16, 4.6))
+    for ax, (column, title) in zip(axes, LIQUID_MAPS):
+        grid = fields.pivot(index="z", columns="r", values=column)
+        mesh = ax.pcolormesh(grid.columns * 1e3, grid.index * 1e3, grid.to_numpy(), shading="nearest")
+        fig.colorbar(mesh, ax=ax)
+        _band_lines(ax, band)
+        ax.axvline(info["geometry"]["R_s"] * 1e3, color="r", lw=1, ls=":")
+        ax.set_title(title, fontsize=10)
+        ax.set_xlabel("r [mm]")
+        ax.set_ylabel("z [mm]")
+    note = ""
+    if split and split.get("saturation_ratio") is not None:
+        note = "\nsaturation in the band {:.4f}, outside {:.4f} (ratio {:.3f}); white: R_c and R_c +- W".format(
+            split["band"]["saturation"], split["outside"]["saturation"], split["saturation_ratio"])
+    fig.suptitle("{} scene, {}: liquid averaged over the angle and t in [{:g}, {:g}] s{}".format(
+        info["scene"], _label(info), *info["window"], note), fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+def liquid_evolution(log, windows, info, path):
+    """The liquid in films and in bridges over the whole run (fix liquid/migration's log), with
+    its total; with windows (--every), beside it the saturation inside and outside the band."""
+    panels = 2 if windows is not None and len(windows) else 1
+    fig, axes = plt.subplots(1, panels, figsize=(6 * panels, 4.2), squeeze=False)
+    ax_l = axes[0, 0]
+    if log is not None:
+        t = log["step"] * info["dt"]
+        for column, label in (("films", "in films"), ("in_bridges", "in bridges"), ("total", "total")):
+            ax_l.plot(t, log[column] * 1e9, label=label)
+        drift = (log["total"] / log["total"].iloc[0] - 1).abs().max()
+        ax_l.set_title("{} scene, {}: liquid of the simulated cell\n(total conserved to {:.1e} relative)".format(
+            info["scene"], _label(info), drift), fontsize=10)
+        ax_l.legend(fontsize=8)
+    ax_l.set_xlabel("t [s] (from the start of the shear)")
+    ax_l.set_ylabel("liquid [mm^3]")
+    if panels == 2:
+        ax_r = axes[0, 1]
+        t = 0.5 * (windows["t_first"] + windows["t_last"])
+        ax_r.plot(t, windows["saturation_band"], "o-", label="in the band (|r - R_c| <= W)")
+        ax_r.plot(t, windows["saturation_outside"], "s-", label="outside the band")
+        _finish(fig, ax_r, "t [s]", "saturation (liquid / pore volume)", "saturation per window", path)
+        return
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)

@@ -124,20 +124,18 @@ public:
     {
         double *const h = &sidata.contact_history[offset_];
         const Pair pair = {sidata.i, sidata.is_wall ? -1 : sidata.j, sidata.is_wall};
-        if (!current(h)) clear(h);
+        const Pass pass = {sidata.computeflag != 0, sidata.shearupdate != 0};
+        if (pass.book && !current(h, pass.update)) clear(h);
         bool formedNow = false;
-        if (h[0] == kForming && sidata.shearupdate) formedNow = takeLiquid(h, pair, sidata.itype, sidata.jtype, sidata.radi, sidata.radj);
-        if (h[0] == kNone) {
-            if (sidata.shearupdate) ask(h, pair, sidata.itype, sidata.jtype);
-            if (h[0] != kNone && sidata.contact_flags) *sidata.contact_flags |= CONTACT_COHESION_MODEL;
-            stamp(h);
-            return;
-        }
-        stamp(h);
+        if (h[kState] == kForming && pass.update)
+            formedNow = takeLiquid(h, pair, sidata.itype, sidata.jtype, sidata.radi, sidata.radj);
+        if (h[kState] == kNone && pass.update) ask(h, pair, sidata.itype, sidata.jtype);
+        if (pass.book) stamp(h);
+        if (h[kState] == kNone) return;
         if (sidata.contact_flags) *sidata.contact_flags |= CONTACT_COHESION_MODEL;
-        if (h[0] != kLive) return;
-        countLive(h, pair);
-        const wetgran::laws::WillettBridge bridge = {h[1], h[2], h[3]};
+        if (h[kState] != kLive) return;
+        if (pass.book) countLive(h, pair);
+        const wetgran::laws::WillettBridge bridge = {h[kFmax], h[kInvLength], h[kSCrit]};
         const double fn = wetgran::willettTouchingForce(sidata, bridge, formedNow, eventCorrection_, update->dt);
         if (tangentialReduce_) sidata.Fn += fn;
         wetgran::addNormalForce(fn, sidata.en, sidata.is_wall, sidata.area_ratio, i_forces, j_forces);
@@ -149,24 +147,26 @@ public:
     {
         double *const h = &scdata.contact_history[offset_];
         const Pair pair = {scdata.i, scdata.is_wall ? -1 : scdata.j, scdata.is_wall};
-        if (!current(h)) clear(h);
-        if (h[0] == kForming && scdata.shearupdate) takeLiquid(h, pair, scdata.itype, scdata.jtype, scdata.radi, scdata.radj);
-        if (h[0] == kNone) {
+        const Pass pass = {scdata.computeflag != 0, scdata.shearupdate != 0};
+        if (pass.book && !current(h, pass.update)) clear(h);
+        if (h[kState] == kForming && pass.update)
+            takeLiquid(h, pair, scdata.itype, scdata.jtype, scdata.radi, scdata.radj);
+        if (h[kState] == kNone) {
             if (scdata.contact_flags) *scdata.contact_flags &= ~CONTACT_COHESION_MODEL;
             return;
         }
-        stamp(h);
+        if (pass.book) stamp(h);
         if (scdata.contact_flags) *scdata.contact_flags |= CONTACT_COHESION_MODEL;
-        if (h[0] != kLive) return;
-        const wetgran::laws::WillettBridge bridge = {h[1], h[2], h[3]};
+        if (h[kState] != kLive) return;
+        const wetgran::laws::WillettBridge bridge = {h[kFmax], h[kInvLength], h[kSCrit]};
         const double r = std::sqrt(scdata.rsq);
         const double s = r - scdata.radsum;
         bool ruptured;
         const double fn = wetgran::willettGapForce(scdata, bridge, s, eventCorrection_, update->dt, ruptured);
-        if (ruptured && scdata.shearupdate) {
+        if (ruptured && pass.update) {
             rupture(h, pair);
             if (scdata.contact_flags) *scdata.contact_flags &= ~CONTACT_COHESION_MODEL;
-        } else {
+        } else if (pass.book) {
             countLive(h, pair);
             if (!ruptured) reachGuard_.check(lmp, kStyle, "rupture distance", bridge.sCrit, scdata, update->dt);
         }
@@ -194,6 +194,13 @@ private:
     struct Pair {
         int i, j;
         bool isWall;
+    };
+    // What LIGGGHTS' pass over the contacts is for. book: a step's or a setup's own pass (the
+    // liquid's accounts count it), not compute pair/gran/local's or wall/gran/local's pass for
+    // their output (computeflag 0); update: a step's pass (not the setup: shearupdate 0), the
+    // only one in which bridges form, take their liquid and rupture.
+    struct Pass {
+        bool book, update;
     };
 
     double pairTheta(int itype, int jtype) const { return 0.5 * (theta_[itype] + theta_[jtype]); }
@@ -226,8 +233,12 @@ private:
     double perGrain(const Pair &p) const { return p.isWall ? 1.0 : 0.5; }
 
     // A bridge LIGGGHTS did not show the model in the last pass is gone: the settling has given
-    // its liquid back to the films since.
-    bool current(const double *h) const { return h[kState] == kNone || h[kPass] >= liquid_->passes() - 1.0; }
+    // its liquid back to the films since. (A run's setup, `update` false, comes after the last
+    // pass: the bridge must have been seen in that pass itself.)
+    bool current(const double *h, bool update) const
+    {
+        return h[kState] == kNone || h[kPass] >= liquid_->passes() - (update ? 1.0 : 0.0);
+    }
     void stamp(double *h) const { h[kPass] = liquid_->passes(); }
     static void clear(double *h)
     {

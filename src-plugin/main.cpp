@@ -17,6 +17,7 @@
 #include "register_generic.h"
 #include "register_variants.h"
 #include "sector/install_sector.h"
+#include "liquid/compute_liquid_migration.h"
 #include "liquid/fix_liquid_migration.h"
 
 int main(int argc, char **argv)
@@ -40,6 +41,7 @@ int main(int argc, char **argv)
     Wetgran::installGenericContactModel();
     Wetgran::installSector(lammps);
     Wetgran::installLiquidMigration(lammps);
+    Wetgran::installComputeLiquidMigration(lammps);
     lammps->input->file();
     delete lammps;
     MPI_Finalize();

@@ -10,7 +10,7 @@
 #include "comm.h"
 #include "error.h"
 #include "fix_property_atom.h"
-#include "fix_styles.h"
+#include "run_time_styles.h"
 #include "force.h"
 #include "group.h"
 #include "lammps.h"

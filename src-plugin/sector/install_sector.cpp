@@ -1,7 +1,7 @@
 #include "sector/install_sector.h"
 
 #include "lammps.h"
-#include "fix_styles.h"
+#include "run_time_styles.h"
 #include "sector/comm_sector.h"
 #include "sector/domain_sector.h"
 #include "sector/fix_periodic_sector.h"

@@ -130,6 +130,18 @@ def test_liquid_moves_along_a_chain_of_grains(liggghts, tmp_path):
     np.testing.assert_allclose(chain["total"], f, rtol=TOTAL_RTOL)
 
 
+def test_output_passes_are_not_counted(liggghts, tmp_path):
+    """compute pair/gran/local (a contact dump) makes LIGGGHTS run the contact models once more
+    after the step: thermo, printed after the dumps, shows the same bridges as the step."""
+    proc, chain = run_chain(liggghts, tmp_path, dump_contacts=1)
+    assert proc.returncode == 0, proc.stdout[-2000:]
+    thermo = {int(m[0]): float(m[1]) for m in re.findall(r"^\s+(\d+)\s+([-\d.e+]+)\s+[-\d.e+]+\s*$",
+                                                          proc.stdout, re.M)}
+    steps = [s for s in chain["step"] if s in thermo]
+    assert len(steps) > 100 and chain["bridges"].max() == 1
+    assert [thermo[s] for s in steps] == list(chain.set_index("step").loc[steps, "bridges"])
+
+
 def test_a_grain_set_in_the_deck_keeps_its_film(liggghts, tmp_path):
     proc, chain = run_chain(liggghts, tmp_path, set_film_C=1, film_C=5e-12)
     assert proc.returncode == 0, proc.stdout[-2000:]

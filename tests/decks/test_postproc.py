@@ -205,3 +205,34 @@ def test_many_snapshots_in_one_file(tmp_path):
     assert [s for _, s, _ in snaps] == [1000, 2000] and all(len(f) == 500 for _, _, f in snaps)
     table, _ = run_cli(tmp_path / "run", tmp_path / "out")
     assert table["n_samples"].sum() == pytest.approx(1000, abs=30)  # a few centres off the grid
+
+
+@pytest.mark.parametrize("backend", ["numpy", "compiled"])
+def test_liquid_fields_hold_the_grains_liquid_and_split_at_the_band(tmp_path, backend):
+    """Liquid migration dumps (f_liquidFilm, f_liquidBridges): the liquid per volume integrates
+    to the grains' liquid; a band wetter than the rest shows as a saturation ratio above 1, and
+    the CLI writes the liquid maps and the split into summary.json."""
+    from postproc import liquid
+    frame = grains(6000, 7, lambda x, y, z: (0 * x, 0 * x, 0 * x))
+    r = np.hypot(frame["x"], frame["y"])
+    wet = np.abs(r - 0.5 * (GEOMETRY["R_i"] + GEOMETRY["R_o"])) < 3e-3
+    frame["f_liquidFilm"] = np.where(wet, 3e-11, 1e-11)
+    frame["f_liquidBridges"] = np.where(wet, 2e-11, 0.5e-11)
+    g = grid.Grid(GEOMETRY["R_i"], GEOMETRY["R_o"], 1.5 * GEOMETRY["H"], 2.5e-3, 2.5e-3, backend=backend)
+    cg = fields.CoarseGrainer(g)
+    cg.add_particles(frame)
+    table = cg.fields(RHO, 2e-3, min_samples=0)
+    in_grid = (frame["z"] < 1.5 * GEOMETRY["H"])
+    for column, dumped in (("liquid_film", "f_liquidFilm"), ("liquid_bridges", "f_liquidBridges")):
+        assert np.nansum(table[column] * table["volume"]) == pytest.approx(frame[dumped][in_grid].sum(), rel=1e-12)
+    centre = 0.5 * (GEOMETRY["R_i"] + GEOMETRY["R_o"])
+    band = pd.DataFrame({"z": [0.0, GEOMETRY["H"]], "R_c": [centre, centre], "W": [3e-3, 3e-3]})
+    split = liquid.band_and_outside(table, band)
+    assert split["saturation_ratio"] > 2.0
+    assert split["band"]["liquid_bridges"] > split["outside"]["liquid_bridges"]
+    # through the CLI (grains at rest: no band is fitted, all cells count as outside it)
+    run = tmp_path / "run"
+    write_run(str(run), [frame, frame])
+    _, summary = run_cli(run, tmp_path / "out")
+    assert "liquid" in summary and summary["liquid"]["outside"]["saturation"] > 0
+    assert os.path.exists(os.path.join(str(tmp_path / "out"), "run", "liquid.png"))

@@ -40,6 +40,9 @@ STUDIES = [
      None, None),
     ("shear_speed_paper", "8c. The same at the paper's scale (37,000 grains)", "shear_speed_paper_ratios.csv", None,
      "shear_speed_paper.png"),
+    ("migration_cost", "9. Liquid migration against fixed-volume Willett bridges", "migration_cost.csv",
+     ["config", "nprocs", "seconds", "ratio_median", "ratio_min", "ratio_max", "neighbours_per_grain",
+      "us_per_grain_step", "contacts_at_end"], "migration_cost.png"),
 ]
 
 

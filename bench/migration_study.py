@@ -33,6 +33,7 @@ from postproc import cli, fit, liquid, plot, report  # noqa: E402
 import paper_report  # noqa: E402
 
 CASES = ("willett_42nl", "migration_42nl")
+PHI_PACK = 0.6  # models/willett_migration.in: the packing fraction of the saturation
 
 
 def seeds_done(results, case):
@@ -54,7 +55,9 @@ def liquid_in_windows(run_dir, every):
     rows = []
     for k, (t_first, t_last, n, table, band) in enumerate(result["windows"]):
         split = liquid.band_and_outside(table, band)
-        rows.append({"window": k, "t_first": t_first, "t_last": t_last,
+        if n < every:  # the window's remainder: too few snapshots to compare
+            continue
+        rows.append({"window": k, "t_first": t_first, "t_last": t_last, "n_snapshots": n,
                      **{"{}_{}".format(q, where): (split[where] or {}).get(q)
                         for where in ("band", "outside") for q in ("saturation", "content", "liquid_bridges",
                                                                    "liquid_film")}})
@@ -159,12 +162,17 @@ def figure_evolution(logs, done, windows, path, scene):
     ax_l.legend(fontsize=8)
     ax_l.set_ylim(0, 1)
     mid = 0.5 * (windows["t_first"] + windows["t_last"])
+    params = next(iter(done["migration_42nl"].values()))["variables"]
+    initial = params["saturation"] * (1 - PHI_PACK) / PHI_PACK  # every grain's film at t = 0
     for column, label, colour in (("content_band", "in the band", "C3"), ("content_outside", "outside", "C2")):
         mean = windows.assign(t=mid).groupby("window").agg(t=("t", "mean"), v=(column, "mean"), e=(column, "sem"))
-        ax_r.errorbar(mean["t"], mean["v"], yerr=mean["e"], marker="o", capsize=3, color=colour, label=label)
+        ax_r.errorbar(mean["t"], mean["v"] / initial, yerr=mean["e"].fillna(0.0) / initial, marker="o", capsize=3,
+                      color=colour, label=label)
+    ax_r.axhline(1.0, color="0.5", lw=0.8)
+    ax_r.set_ylim(0.9, 1.1)
     ax_r.set_xlabel("t [s] (windows of the averaging interval)")
-    ax_r.set_ylabel("liquid per grain volume")
-    ax_r.set_title("liquid content inside and outside the shear band (mean of the seeds)", fontsize=10)
+    ax_r.set_ylabel("liquid per grain volume / its value at t = 0")
+    ax_r.set_title("liquid carried by the grains inside and outside the band (mean of the seeds)", fontsize=10)
     ax_r.legend(fontsize=8)
     fig.suptitle("{} scene, liquid migration (saturation 0.034, V_max 42 nl)".format(scene), fontsize=10)
     fig.tight_layout()
@@ -184,7 +192,7 @@ def write_readme(out, summary, table, cell):
     for case in CASES:
         o = s["observables"][case]
         lines.append("| {} | {} | {} | {} | {} |".format(case, v(o["mu_m"]), v(o["c"], "Pa"),
-                                                        v(o["R_c"], "", 1e3), v(o["W"], "", 1e3)))
+                                                        v(o["R_c"], "", 1e-3), v(o["W"], "", 1e-3)))
     lines += ["", "The whole cell (liquid.txt of each run):", "",
               "| seed | liquid [mm^3] | max drift of the total | in bridges at start / end | bridges start / end | ruptures |",
               "|---|---|---|---|---|---|"]

@@ -33,7 +33,7 @@ def config_name(model, extra):
     return model + "".join("_{}{:g}".format(k, v * 1e12) for k, v in extra.items())
 
 
-THERMO = re.compile(r"^\s+(\d+)\s+([-\d.e+]+)\s+([-\d.e+]+)\s+(\d+)\s+(\d+)\s+([-\d.e+]+)(?:\s+[-\d.e+]+)*\s*$", re.M)
+THERMO = re.compile(r"^\s+(\d+)\s+([-\d.e+]+)\s+([-\d.e+]+)\s+(\d+)\s+(\d+)\s+([-\d.e+]+)(?:[ \t]+[-\d.e+]+)*[ \t]*$", re.M)
 
 
 def run(liggghts, packing, work, model, extra, nprocs, t_shear, sector):

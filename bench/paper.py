@@ -68,7 +68,7 @@ CASES = [
 BY_NAME = {c.name: c for c in CASES}
 
 # step time pct atoms contacts drive-probe [the model's own columns, e.g. liquid migration's]
-THERMO_PROBE = re.compile(r"^\s+\d+\s+[-\d.e+]+\s+[-\d.e+]+\s+\d+\s+\d+\s+([-\d.e+]+)(?:\s+[-\d.e+]+)*\s*$", re.M)
+THERMO_PROBE = re.compile(r"^\s+\d+\s+[-\d.e+]+\s+[-\d.e+]+\s+\d+\s+\d+\s+([-\d.e+]+)(?:[ \t]+[-\d.e+]+)*[ \t]*$", re.M)
 
 
 def run_dir(args, case, seed):

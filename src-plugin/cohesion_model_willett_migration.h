@@ -123,9 +123,10 @@ public:
     void surfacesIntersect(SurfacesIntersectData &sidata, ForceData &i_forces, ForceData &j_forces)
     {
         double *const h = &sidata.contact_history[offset_];
-        const Pair pair = {sidata.i, sidata.is_wall ? -1 : sidata.j, sidata.is_wall};
         const Pass pass = {sidata.computeflag != 0, sidata.shearupdate != 0};
         if (pass.book && !current(h, pass.update)) clear(h);
+        if (h[kState] == kNone && !pass.update) return;
+        const Pair pair = pairOf(sidata.i, sidata.j, sidata.is_wall);
         bool formedNow = false;
         if (h[kState] == kForming && pass.update)
             formedNow = takeLiquid(h, pair, sidata.itype, sidata.jtype, sidata.radi, sidata.radj);
@@ -146,9 +147,13 @@ public:
     void surfacesClose(SurfacesCloseData &scdata, ForceData &i_forces, ForceData &j_forces)
     {
         double *const h = &scdata.contact_history[offset_];
-        const Pair pair = {scdata.i, scdata.is_wall ? -1 : scdata.j, scdata.is_wall};
         const Pass pass = {scdata.computeflag != 0, scdata.shearupdate != 0};
         if (pass.book && !current(h, pass.update)) clear(h);
+        if (h[kState] == kNone) {
+            if (scdata.contact_flags) *scdata.contact_flags &= ~CONTACT_COHESION_MODEL;
+            return;
+        }
+        const Pair pair = pairOf(scdata.i, scdata.j, scdata.is_wall);
         if (h[kState] == kForming && pass.update)
             takeLiquid(h, pair, scdata.itype, scdata.jtype, scdata.radi, scdata.radj);
         if (h[kState] == kNone) {
@@ -189,12 +194,20 @@ private:
     static constexpr double kNone = 0.0, kForming = 1.0, kLive = 2.0;
     enum { kState, kFmax, kInvLength, kSCrit, kVolume, kShareLo, kShareHi, kPass };
 
-    // The two sides of a contact as local indices; j < 0 at a wall. Each MPI rank sees its own
-    // copy of a pair across ranks, and books only what belongs to the grains it owns.
+    // The two sides of a contact as local indices, j < 0 at a wall, and which of them has the
+    // lower tag ("lo"; the grain at a wall). Each MPI rank sees its own copy of a pair across
+    // ranks, and books only what belongs to the grains it owns.
     struct Pair {
         int i, j;
         bool isWall;
+        int lo, hi;
     };
+    Pair pairOf(int i, int j, bool isWall) const
+    {
+        Pair p = {i, isWall ? -1 : j, isWall, i, isWall ? -1 : j};
+        if (!isWall && atom->tag[j] < atom->tag[i]) p.lo = j, p.hi = i;
+        return p;
+    }
     // What LIGGGHTS' pass over the contacts is for. book: a step's or a setup's own pass (the
     // liquid's accounts count it), not compute pair/gran/local's or wall/gran/local's pass for
     // their output (computeflag 0); update: a step's pass (not the setup: shearupdate 0), the
@@ -224,12 +237,9 @@ private:
             }
     }
 
-    // Local index of the grain with the lower tag (the grain at a wall).
-    int lo(const Pair &p) const { return p.isWall || atom->tag[p.i] <= atom->tag[p.j] ? p.i : p.j; }
-    int hi(const Pair &p) const { return lo(p) == p.i ? p.j : p.i; }
     bool owned(int k) const { return k >= 0 && k < atom->nlocal; }
     // This grain's share of the bridge.
-    double shareOf(const double *h, const Pair &p, int k) const { return k == lo(p) ? h[kShareLo] : h[kShareHi]; }
+    static double shareOf(const double *h, const Pair &p, int k) { return k == p.lo ? h[kShareLo] : h[kShareHi]; }
     double perGrain(const Pair &p) const { return p.isWall ? 1.0 : 0.5; }
 
     // A bridge LIGGGHTS did not show the model in the last pass is gone: the settling has given
@@ -251,7 +261,7 @@ private:
         const double vmax = vmax_[itype][jtype];
         if (vmax <= 0.0) return;
         const double *film = liquid_->film();
-        const int a = lo(p), b = hi(p);
+        const int a = p.lo, b = p.hi;
         const wetgran::laws::BridgeOffer offer = p.isWall
             ? wetgran::laws::offerWallBridge(film[a], vmax, vmin_[itype][jtype])
             : wetgran::laws::offerBridge(film[a], film[b], vmax, vmin_[itype][jtype]);
@@ -259,9 +269,9 @@ private:
         h[kState] = kForming;
         h[kShareLo] = offer.shareA;
         h[kShareHi] = offer.shareB;
-        double *demand = liquid_->demand();
-        if (owned(a)) demand[a] += offer.shareA;
-        if (!p.isWall && owned(b)) demand[b] += offer.shareB;
+        LAMMPS_NS::FixLiquidMigration::GrainStepSums *step = liquid_->step();
+        if (owned(a)) step[a].demand += offer.shareA;
+        if (!p.isWall && owned(b)) step[b].demand += offer.shareB;
     }
 
     // The step after: the bridge holds what the films paid (each grain's scale, sent to the
@@ -269,8 +279,8 @@ private:
     bool takeLiquid(double *h, const Pair &p, int itype, int jtype, double radi, double radj)
     {
         const double *scale = liquid_->scale();
-        const double shareLo = h[kShareLo] * scale[lo(p)];
-        const double shareHi = p.isWall ? 0.0 : h[kShareHi] * scale[hi(p)];
+        const double shareLo = h[kShareLo] * scale[p.lo];
+        const double shareHi = p.isWall ? 0.0 : h[kShareHi] * scale[p.hi];
         const double volume = shareLo + shareHi;
         if (volume <= 0.0) {
             clear(h);
@@ -292,12 +302,12 @@ private:
 
     void countLive(const double *h, const Pair &p)
     {
-        double *live = liquid_->live(), *bridges = liquid_->bridges();
+        LAMMPS_NS::FixLiquidMigration::GrainStepSums *step = liquid_->step();
         const int sides[2] = {p.i, p.j};
         for (int k : sides) {
             if (!owned(k)) continue;
-            live[k] += shareOf(h, p, k);
-            bridges[k] += perGrain(p);
+            step[k].live += shareOf(h, p, k);
+            step[k].bridges += perGrain(p);
         }
     }
 
@@ -305,14 +315,14 @@ private:
     // grain's own share, the transfer moves the difference.
     void rupture(double *h, const Pair &p)
     {
-        double *transfer = liquid_->transfer(), *ruptured = liquid_->ruptured(), *ruptures = liquid_->ruptures();
+        LAMMPS_NS::FixLiquidMigration::GrainStepSums *step = liquid_->step();
         const int sides[2] = {p.i, p.j};
         for (int k : sides) {
             if (!owned(k)) continue;
             const double own = shareOf(h, p, k);
-            if (!p.isWall) transfer[k] += wetgran::laws::ruptureTransfer(h[kVolume], own);
-            ruptured[k] += own;
-            ruptures[k] += perGrain(p);
+            if (!p.isWall) step[k].transfer += wetgran::laws::ruptureTransfer(h[kVolume], own);
+            step[k].ruptured += own;
+            step[k].ruptures += perGrain(p);
         }
         clear(h);
     }

@@ -131,9 +131,8 @@ void FixLiquidMigration::prepareStep()
     fetchArrays();
     initialiseFilms();
     comm->forward_comm_fix(this);
-    const std::size_t n = atom->nmax;
-    for (std::vector<double> *v : {&live_, &transfer_, &demand_, &ruptured_, &bridges_, &ruptures_})
-        v->assign(n, 0.0);
+    const GrainStepSums zero = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    step_.assign(atom->nmax, zero);
 }
 
 void FixLiquidMigration::setup_pre_force(int)
@@ -154,13 +153,14 @@ void FixLiquidMigration::end_of_step()
     double ruptures = 0.0, dropped = 0.0;
     for (int i = 0; i < nlocal; ++i) {
         const wetgran::laws::GrainLiquid before = {film_[i], committed_[i], scale_[i]};
-        const wetgran::laws::GrainStep step = {live_[i], transfer_[i], demand_[i]};
+        const GrainStepSums &sums = step_[i];
+        const wetgran::laws::GrainStep step = {sums.live, sums.transfer, sums.demand};
         const wetgran::laws::GrainLiquid after = wetgran::laws::settle(before, step);
         film_[i] = after.film;
         committed_[i] = after.committed;
         scale_[i] = after.scale;
-        ruptures += ruptures_[i];
-        dropped += (before.committed - step.live) - ruptured_[i];
+        ruptures += sums.ruptures;
+        dropped += (before.committed - step.live) - sums.ruptured;
     }
     rupturesTotal_ += ruptures;
     droppedTotal_ += dropped;
@@ -175,7 +175,7 @@ double FixLiquidMigration::compute_vector(int n)
         // A grain not yet seen by pre_force holds no liquid yet.
         if (film_[i] > 0.0) local[0] += film_[i];
         local[1] += committed_[i];
-        if (static_cast<std::size_t>(i) < bridges_.size()) local[2] += bridges_[i];
+        if (static_cast<std::size_t>(i) < step_.size()) local[2] += step_[i].bridges;
     }
     double global[5];
     MPI_Allreduce(local, global, 5, MPI_DOUBLE, MPI_SUM, world);

@@ -44,15 +44,21 @@ public:
     virtual int pack_comm(int n, int *list, double *buf, int pbc_flag, int *pbc);
     virtual void unpack_comm(int n, int first, double *buf);
 
+    // What one step's contacts record for one owned grain (one cache line per grain: a contact
+    // touches one line per side).
+    struct GrainStepSums {
+        double live;      // own liquid in live bridges
+        double transfer;  // rupture transfers (laws::ruptureTransfer)
+        double demand;    // shares asked by new bridges
+        double ruptured;  // own liquid of ruptured bridges
+        double bridges;   // live bridges (1/2 per grain and copy of a pair, 1 at a wall)
+        double ruptures;  // ruptures (likewise)
+    };
+
     // For the contact models, valid between pre_force and end_of_step; indexed by local atom.
     const double *film() const { return film_; }    // owned and ghosts
     const double *scale() const { return scale_; }  // owned and ghosts
-    double *live() { return &live_[0]; }             // owned: own liquid in live bridges
-    double *transfer() { return &transfer_[0]; }     // owned: rupture transfers
-    double *demand() { return &demand_[0]; }         // owned: shares asked by new bridges
-    double *ruptured() { return &ruptured_[0]; }     // owned: own liquid of ruptured bridges
-    double *bridges() { return &bridges_[0]; }       // owned: live bridges (1/2 per grain and copy)
-    double *ruptures() { return &ruptures_[0]; }     // owned: ruptures (likewise)
+    GrainStepSums *step() { return &step_[0]; }     // owned
     // Steps run with this fix (setup excluded, restart files keep it): a bridge records the
     // pass in which its contact model last saw it, so that one LIGGGHTS stopped calling (its
     // liquid went back to the films) is not taken as live when it is seen again.
@@ -67,7 +73,7 @@ private:
     std::vector<double> filmFraction_;  // per atom type, index 0 unused
     class FixPropertyAtom *filmFix_, *scaleFix_, *committedFix_;
     double *film_, *scale_, *committed_;
-    std::vector<double> live_, transfer_, demand_, ruptured_, bridges_, ruptures_;
+    std::vector<GrainStepSums> step_;
     double passes_;
     double rupturesTotal_, droppedTotal_;  // this rank's sums since the fix was defined
 };

@@ -43,6 +43,8 @@ STUDIES = [
     ("migration_cost", "9. Liquid migration against fixed-volume Willett bridges", "migration_cost.csv",
      ["config", "nprocs", "seconds", "ratio_median", "ratio_min", "ratio_max", "neighbours_per_grain",
       "us_per_grain_step", "contacts_at_end"], "migration_cost.png"),
+    ("same_physics_timestep_25_vs_deck", "10. Time step t_c/25 against t_c/50: the demo series' observables",
+     "same_physics_timestep_25_vs_deck.csv", None, None),
 ]
 
 

@@ -161,7 +161,7 @@ def run_one(args, case, seed):
     out, work = run_dir(args, case, seed), run_dir(args, case, seed) + "_work"
     variables = dict(scene=args.scene, model=case.model, seed=seed, fill=2, out=out,
                      packing_dir=os.path.join(args.runs, args.scene, "packings_s{}".format(seed)),
-                     restart_every=args.restart_every, **case.variables)
+                     restart_every=args.restart_every, **dict(case.variables, **args.deck_vars))
     os.makedirs(work, exist_ok=True)
     attempts = attempts_so_far(work)
     # Newest restart file first; the other if the newest was cut short while it was written, and
@@ -203,7 +203,7 @@ def run_one(args, case, seed):
     contact_sample(result["contacts"], seed).to_csv(os.path.join(directory, "contacts_sample.csv"), index=False,
                                                     float_format="%.6g")
     summary = {
-        "case": case.name, "model": case.model, "variables": case.variables, "family": case.family,
+        "case": case.name, "model": case.model, "variables": dict(case.variables, **args.deck_vars), "family": case.family,
         "mapping": case.mapping, "scene": args.scene, "seed": seed, "nprocs": args.np,
         "wall_s": wall, "attempts": len(attempts), "shear_loop_s": sum(t for t, _, _ in loops),
         "shear_steps": sum(n for _, n, _ in loops), "grains": loops[-1][2] if loops else None,
@@ -242,6 +242,9 @@ def parse(argv=None):
     p.add_argument("--report", action="store_true", help="only regenerate figures and table from the results")
     p.add_argument("--background", action="store_true", help="detach; progress in RESULTS/<scene>/series.log")
     p.add_argument("--list", action="store_true", help="print the cases and their mappings")
+    p.add_argument("--var", action="append", default=[], metavar="NAME=VALUE",
+                   help="a deck variable for every run of the series (e.g. dt_frac=25 for a candidate "
+                        "series that bench/same_physics.py compares with the reference)")
     args = p.parse_args(argv)
     if not 1 <= args.seeds <= len(SEEDS):
         p.error("--seeds must be in 1..{}".format(len(SEEDS)))
@@ -250,6 +253,12 @@ def parse(argv=None):
     if unknown:
         p.error("unknown case(s) {}; cases: {}".format(", ".join(unknown), ", ".join(BY_NAME)))
     args.case_list = [BY_NAME[n] for n in names]
+    args.deck_vars = {}
+    for item in args.var:
+        name, sep, value = item.partition("=")
+        if not sep or not name:
+            p.error("--var wants NAME=VALUE (got {!r})".format(item))
+        args.deck_vars[name] = value
     if args.restart_every is None:
         args.restart_every = 100000 if args.scene == "paper" else 0
     args.liggghts, args.runs, args.results = (os.path.abspath(a) for a in (args.liggghts, args.runs, args.results))

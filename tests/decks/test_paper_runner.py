@@ -9,6 +9,7 @@ import sys
 import time
 
 import pandas as pd
+import pytest
 
 import run_cases  # noqa: F401  (puts the repository on sys.path)
 from postproc import report
@@ -73,3 +74,15 @@ def test_a_run_cut_short_goes_on_from_its_restart_file(liggghts, tmp_path):
     assert summary["attempts"] == 2 and 2472 <= summary["shear_steps"] < 2472 + 600
     attempts = json.load(open(str(out) + "_work/attempts.json"))
     assert summary["wall_s"] == sum(a["wall_s"] for a in attempts) and attempts[0]["wall_s"] > 0
+
+
+def test_deck_variables_for_a_candidate_series():
+    """--var NAME=VALUE reaches every run's deck variables (a candidate series for
+    bench/same_physics.py); a malformed one is refused."""
+    sys.path.insert(0, os.path.join(ROOT, "bench"))
+    import paper
+    args = paper.parse(["--scene", "tiny", "--var", "dt_frac=25", "--var", "skin_frac=0.2"])
+    assert args.deck_vars == {"dt_frac": "25", "skin_frac": "0.2"}
+    assert paper.parse(["--scene", "tiny"]).deck_vars == {}
+    with pytest.raises(SystemExit):
+        paper.parse(["--var", "dt_frac"])

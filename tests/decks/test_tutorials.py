@@ -63,3 +63,24 @@ def test_tutorial_with_our_style(liggghts, tmp_path, stock_atoms, tutorial, styl
     assert events["pair"]["formed"] > 100 and events["pair"]["ruptured"] > 10, events["pair"]
     walls = [seen for where, seen in events.items() if where != "pair"]
     assert sum(w["formed"] for w in walls) > 10 and sum(w["ruptured"] for w in walls) > 0, events
+
+
+LIQUID_LINE = re.compile(r"^\s*\d+\s+(\d+)\s+([-\d.e+]+)\s+([-\d.e+]+)\s+([-\d.e+]+)\s+([-\d.e+]+)\s+([-\d.e+]+)\s*$", re.M)
+
+
+@pytest.mark.parametrize("nprocs", [1, 2])
+def test_cohesion_tutorial_with_liquid_migration(liggghts, tmp_path, stock_atoms, nprocs):
+    """LIGGGHTS' cohesion tutorial with willett/migration (one atom type for grains and walls,
+    grains inserted from templates during the run): every inserted grain gets its film at
+    insertion, and at the end films + bridges hold exactly 1% of the grains' volume, after
+    bridges formed and ruptured between grains and with the walls."""
+    name, deck, r_min, scale = TUTORIALS[0]
+    path, _, _ = tutorial_decks.prepare(name, deck, "willett_migration", str(tmp_path), r_min, scale=scale)
+    atoms, output = _run(liggghts, path, nprocs)
+    assert atoms == stock_atoms[name]
+    assert "liquid check done" in output
+    n, volume, total, bridges, ruptures, dropped = (float(x) for x in LIQUID_LINE.findall(output)[-1])
+    assert int(n) == atoms
+    assert total == pytest.approx(tutorial_decks.MIGRATION_FILM_FRACTION * volume, rel=1e-12)
+    assert bridges > 50 and ruptures > 10, (bridges, ruptures)
+    assert abs(dropped) < 1e-12 * total

@@ -23,7 +23,9 @@ import shutil
 import numpy as np
 
 TUTORIALS = "/usr/share/doc/liggghts/examples/LIGGGHTS/Tutorials_public"
-STYLES = {"linear_irreversible": "linear/irreversible", "willett": "willett/capillary"}
+STYLES = {"linear_irreversible": "linear/irreversible", "willett": "willett/capillary",
+          "willett_migration": "willett/migration"}
+MIGRATION_FILM_FRACTION = 0.01
 
 
 def properties(style, r_min, density):
@@ -36,6 +38,16 @@ def properties(style, r_min, density):
         return ("fix wg1 all property/global maxAdhesiveForce peratomtypepair 1 {:g}\n"
                 "fix wg2 all property/global adhesionStiffness peratomtypepair 1 {:g}\n").format(f0, f0 / (0.1 * r_min))
     vb = 0.01 * 4.0 / 3.0 * math.pi * r_min ** 3
+    if style == "willett_migration":
+        # films of 1% of each grain's volume (walls share the grains' type: they take none),
+        # bridges up to the film of the smallest grain; thermo's last line after the runs
+        # gives the grains' volume and the liquid (liquid_check, below)
+        return ("fix wg1 all property/global liquidBridgeVolumeMax peratomtypepair 1 {:g}\n"
+                "fix wg2 all property/global liquidBridgeVolumeMin peratomtypepair 1 0\n"
+                "fix wg3 all property/global surfaceTension scalar 0.072\n"
+                "fix wg4 all property/global contactAngle peratomtype 20\n"
+                "fix wg_liquid all liquid/migration film_fraction {:g}\n"
+                "compute wg_liquid all liquid/migration\n").format(vb, MIGRATION_FILM_FRACTION)
     return ("fix wg1 all property/global liquidBridgeVolume peratomtypepair 1 {:g}\n"
             "fix wg2 all property/global surfaceTension scalar 0.072\n"
             "fix wg3 all property/global contactAngle peratomtype 20\n").format(vb)
@@ -106,6 +118,12 @@ def prepare(name, deck, style, workdir, r_min, density=2500.0, scale=1.0, every=
         if k == last_property and style:
             out.append(properties(style, r_min, density).rstrip())
     out += ["variable wg_atoms equal atoms", 'print "final atoms ${wg_atoms}"']
+    if style == "willett_migration":
+        out += ["compute wg_radius all property/atom radius", "variable wg_volume atom 4.0/3.0*PI*c_wg_radius^3",
+                "compute wg_volume all reduce sum v_wg_volume",
+                "thermo_style custom step atoms c_wg_volume c_wg_liquid[1] c_wg_liquid[4] c_wg_liquid[5] c_wg_liquid[6]",
+                "thermo_modify norm no format float %.15g", "run 0",
+                'print "liquid check done"']
     path = os.path.join(dst, "in.wetgran")
     with open(path, "w") as f:
         f.write("\n".join(out) + "\n")

@@ -23,7 +23,6 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -52,17 +51,9 @@ def liquid_in_windows(run_dir, every):
     """Per window of `every` snapshots: the saturation and content inside and outside the band."""
     args = cli.parse([run_dir, "--out", os.path.join(run_dir, "post_migration"), "--every", str(every)])
     result = cli.coarse_grain(run_dir, args)
-    rows = []
-    for k, (t_first, t_last, n, table, band) in enumerate(result["windows"]):
-        split = liquid.band_and_outside(table, band)
-        if n < every:  # the window's remainder: too few snapshots to compare
-            continue
-        rows.append({"window": k, "t_first": t_first, "t_last": t_last, "n_snapshots": n,
-                     **{"{}_{}".format(q, where): (split[where] or {}).get(q)
-                        for where in ("band", "outside") for q in ("saturation", "content", "liquid_bridges",
-                                                                   "liquid_film")}})
+    frame = liquid.per_window(result["windows"], min_snapshots=every)  # not the window's remainder
     whole = liquid.band_and_outside(result["fields"], result["band"])
-    return pd.DataFrame(rows), whole, result
+    return frame, whole, result
 
 
 def observables(summaries):
@@ -120,10 +111,12 @@ def main(argv=None):
                      "ruptures": int(log["ruptures"].iloc[-1]),
                      "t_end": float(log["step"].iloc[-1] * dt)})
     cell = pd.DataFrame(rows)
-    split = {where: {q: report_mean([w[where][q] for w in wholes]) for q in ("saturation", "content")}
+    def mean(values):  # (mean, standard error over the seeds)
+        return list(paper_report.mean_error(values)[:2])
+    split = {where: {q: mean([w[where][q] for w in wholes]) for q in ("saturation", "content")}
              for where in ("band", "outside")}
-    split["content_ratio"] = report_mean([w["content_ratio"] for w in wholes])
-    split["saturation_ratio"] = report_mean([w["saturation_ratio"] for w in wholes])
+    split["content_ratio"] = mean([w["content_ratio"] for w in wholes])
+    split["saturation_ratio"] = mean([w["saturation_ratio"] for w in wholes])
 
     obs = {case: observables({s: done[case][s] for s in seeds}) for case in CASES}
     table = pd.DataFrame([{"case": case, **{"{}{}".format(k, suffix): v[i] for k, v in obs[case].items()
@@ -140,13 +133,6 @@ def main(argv=None):
     plot.liquid_maps(fields, band, info, os.path.join(out, "liquid_maps.png"), liquid.band_and_outside(fields, band))
     write_readme(out, summary, table, cell)
     print("migration_study: wrote", out)
-
-
-def report_mean(values):
-    values = np.array([v for v in values if v is not None], dtype=float)
-    if len(values) == 0:
-        return [None, None]
-    return [float(values.mean()), float(values.std(ddof=1) / np.sqrt(len(values))) if len(values) > 1 else None]
 
 
 def figure_evolution(logs, done, windows, path, scene):

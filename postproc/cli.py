@@ -144,13 +144,7 @@ def write_windows(result, out):
     evolution.to_csv(os.path.join(out, "band_evolution.csv"), index=False)
     plot.band_evolution(evolution, result["info"], os.path.join(out, "band_evolution.png"))
     if "liquid" in result["fields"].columns:
-        rows = []
-        for k, (t_first, t_last, n, table, band) in enumerate(result["windows"]):
-            split = liquid.band_and_outside(table, band)
-            rows.append({"window": k, "t_first": t_first, "t_last": t_last, "n_snapshots": n,
-                         "saturation_band": (split["band"] or {}).get("saturation"),
-                         "saturation_outside": (split["outside"] or {}).get("saturation")})
-        windows = pd.DataFrame(rows)
+        windows = liquid.per_window(result["windows"])
         windows.to_csv(os.path.join(out, "liquid_evolution.csv"), index=False)
         plot.liquid_evolution(liquid.read_log(result["run_dir"]), windows, result["info"],
                               os.path.join(out, "liquid_evolution.png"))

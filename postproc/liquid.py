@@ -58,3 +58,19 @@ def band_and_outside(fields, band):
         result["saturation_ratio"] = result["band"]["saturation"] / result["outside"]["saturation"]
         result["content_ratio"] = result["band"]["content"] / result["outside"]["content"]
     return result
+
+
+def per_window(windows, min_snapshots=1):
+    """The band/outside split of each window of cli.coarse_grain's --every result (windows of
+    fewer than min_snapshots snapshots left out), one row per window."""
+    rows = []
+    for k, (t_first, t_last, n, table, band) in enumerate(windows):
+        if n < min_snapshots:
+            continue
+        split = band_and_outside(table, band)
+        row = {"window": k, "t_first": t_first, "t_last": t_last, "n_snapshots": n}
+        for where in ("band", "outside"):
+            for quantity in ("saturation", "content", "liquid_bridges", "liquid_film"):
+                row["{}_{}".format(quantity, where)] = (split[where] or {}).get(quantity)
+        rows.append(row)
+    return pd.DataFrame(rows)

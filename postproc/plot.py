@@ -45,10 +45,8 @@ def field_maps(fields, band, info, path):
         kw = {"vmin": limits[0], "vmax": limits[1]} if limits else {}
         mesh = ax.pcolormesh(grid.columns * 1e3, grid.index * 1e3, grid.to_numpy(), shading="nearest", **kw)
         fig.colorbar(mesh, ax=ax)
-        if column == "omega_ratio" and len(band):
-            ax.plot(band["R_c"] * 1e3, band["z"] * 1e3, "w-", lw=2)
-            ax.plot((band["R_c"] - band["W"]) * 1e3, band["z"] * 1e3, "w--", lw=1)
-            ax.plot((band["R_c"] + band["W"]) * 1e3, band["z"] * 1e3, "w--", lw=1)
+        if column == "omega_ratio":
+            _band_lines(ax, band)
         ax.axvline(g["R_s"] * 1e3, color="r", lw=1, ls=":")
         ax.set_title(title, fontsize=10)
         ax.set_xlabel("r [mm]")

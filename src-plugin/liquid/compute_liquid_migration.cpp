@@ -9,19 +9,15 @@
 
 using namespace LAMMPS_NS;
 
-namespace {
-const int kValues = 6;
-}
-
 ComputeLiquidMigration::ComputeLiquidMigration(LAMMPS *lmp, int &iarg, int narg, char **arg) :
     Compute(lmp, iarg, narg, arg),
     liquid_(NULL)
 {
     if (narg != 3) error->all(FLERR, "compute liquid/migration takes no arguments: 'compute ID all liquid/migration'");
     vector_flag = 1;
-    size_vector = kValues;
+    size_vector = FixLiquidMigration::kTotals;
     extvector = 0;
-    vector = new double[kValues];
+    vector = new double[FixLiquidMigration::kTotals];
 }
 
 ComputeLiquidMigration::~ComputeLiquidMigration()
@@ -39,7 +35,7 @@ void ComputeLiquidMigration::init()
 void ComputeLiquidMigration::compute_vector()
 {
     invoked_vector = update->ntimestep;
-    for (int k = 0; k < kValues; ++k) vector[k] = liquid_->compute_vector(k);
+    liquid_->totals(vector);
 }
 
 namespace {

@@ -11,12 +11,9 @@
 #include "error.h"
 #include "fix_property_atom.h"
 #include "run_time_styles.h"
-#include "force.h"
-#include "group.h"
 #include "lammps.h"
 #include "laws/liquid_migration.h"
 #include "modify.h"
-#include "update.h"
 
 using namespace LAMMPS_NS;
 using namespace LAMMPS_NS::FixConst;
@@ -63,7 +60,7 @@ FixLiquidMigration::FixLiquidMigration(LAMMPS *lmp, int narg, char **arg) :
     nevery = 1;
     comm_forward = 2;  // film and share scale
     vector_flag = 1;
-    size_vector = 6;
+    size_vector = kTotals;
     global_freq = 1;
     extvector = 0;
     restart_global = 1;
@@ -166,7 +163,7 @@ void FixLiquidMigration::end_of_step()
     droppedTotal_ += dropped;
 }
 
-double FixLiquidMigration::compute_vector(int n)
+void FixLiquidMigration::totals(double out[kTotals])
 {
     fetchArrays();
     const int nlocal = atom->nlocal;
@@ -179,14 +176,15 @@ double FixLiquidMigration::compute_vector(int n)
     }
     double global[5];
     MPI_Allreduce(local, global, 5, MPI_DOUBLE, MPI_SUM, world);
-    switch (n) {
-    case 0: return global[0] + global[1];
-    case 1: return global[0];
-    case 2: return global[1];
-    case 3: return global[2];
-    case 4: return global[3];
-    default: return global[4];
-    }
+    out[0] = global[0] + global[1];
+    for (int k = 0; k < 5; ++k) out[k + 1] = global[k];
+}
+
+double FixLiquidMigration::compute_vector(int n)
+{
+    double out[kTotals];
+    totals(out);
+    return out[n];
 }
 
 void FixLiquidMigration::write_restart(FILE *fp)

@@ -39,6 +39,9 @@ public:
     virtual void pre_force(int);
     virtual void end_of_step();
     virtual double compute_vector(int);
+    // The global vector at once ([1]..[6] above), with one reduction over the ranks.
+    static const int kTotals = 6;
+    void totals(double out[kTotals]);
     virtual void write_restart(FILE *fp);
     virtual void restart(char *buf);
     virtual int pack_comm(int n, int *list, double *buf, int pbc_flag, int *pbc);

@@ -40,11 +40,20 @@ STUDIES = [
      None, None),
     ("shear_speed_paper", "8c. The same at the paper's scale (37,000 grains)", "shear_speed_paper_ratios.csv", None,
      "shear_speed_paper.png"),
+    ("shear_speed_paper_profile", "8d. Where the paper quarter's shear time goes (perf, dry, 2 ranks, in the run)",
+     "shear_speed_paper_profile.csv", None, None),
     ("migration_cost", "9. Liquid migration against fixed-volume Willett bridges", "migration_cost.csv",
      ["config", "nprocs", "seconds", "ratio_median", "ratio_min", "ratio_max", "neighbours_per_grain",
       "us_per_grain_step", "contacts_at_end"], "migration_cost.png"),
     ("same_physics_timestep_25_vs_deck", "10. Time step t_c/25 against t_c/50: the demo series' observables",
      "same_physics_timestep_25_vs_deck.csv", None, None),
+    ("balance_cost", "11. Slabs by grain count against slabs by measured work (paper quarter, 2 ranks)",
+     "balance_cost.csv", None, None),
+    ("fill_step", "12. The filling's time step: packings at t_c/25 against t_c/50", "fill_step.csv", None, None),
+    ("same_physics_fill25_dt25_vs_deck", "12b. Filling and shear at t_c/25 against both at t_c/50: the demo series",
+     "same_physics_fill25_dt25_vs_deck.csv", None, None),
+    ("same_physics_fill25_vs_fill50", "12c. The filling's step alone: the demo series sheared at t_c/25",
+     "same_physics_fill25_vs_fill50.csv", None, None),
 ]
 
 

@@ -106,6 +106,16 @@ def restart_files(out):
                   reverse=True)
 
 
+def step_fraction_of(out):
+    """t_c/dt of a run, from the run_info.json its shear stage wrote: a restart file does not hold
+    the time step and the deck sets it from dt_frac, so a run resumed after the deck's default
+    changed is given its own."""
+    info = json.load(open(os.path.join(out, "run_info.json")))
+    m_eff = info["density"] * 4.0 / 3.0 * np.pi * info["r_min"] ** 3 / 2
+    t_c = np.pi / np.sqrt(info["kn"] / m_eff - (info["gamma_n"] / (2 * m_eff)) ** 2)
+    return t_c / info["dt"]
+
+
 def attempts_so_far(work):
     """The earlier attempts of a run that was cut short (attempts.json in its work directory):
     their wall times (start to the last write of their log) and the shear parts they finished."""
@@ -173,6 +183,12 @@ def run_one(args, case, seed):
         if restart:
             # the first file it writes is the other one: this one stays whole until that is
             variables.update(resume=1, restart_file=restart, restart_slot=1 - int(restart[-1]))
+            own = step_fraction_of(out)
+            given = variables.get("dt_frac")
+            if given is not None and abs(float(given) - own) > 1e-9 * own:
+                raise SystemExit("paper: {} seed {} was started at dt = t_c/{:.6g}; it cannot go on with "
+                                 "--var dt_frac={}".format(case.name, seed, own, given))
+            variables["dt_frac"] = "{:.17g}".format(own)
             print("paper: {} seed {}: resuming from {} (attempt {})".format(case.name, seed, restart,
                                                                            len(attempts) + 1), flush=True)
         attempts.append({"start": time.time(), "resumed_from": restart})

@@ -71,6 +71,8 @@ def aggregate(runs, cases):
         row["wall_s_per_run"] = float(np.mean([s["wall_s"] for s in summaries]))
         row["shear_s_per_run"] = float(np.mean([s["shear_loop_s"] for s in summaries]))
         row["grains"] = summaries[0]["grains"]
+        steps = sorted({float(s["dt"]) for s in summaries})
+        row["dt_us"] = 1e6 * steps[0] if len(steps) == 1 else np.nan  # nan: the seeds' steps differ
         row["nprocs"] = summaries[0]["nprocs"]
         rows.append(row)
     return pd.DataFrame(rows)
@@ -195,15 +197,15 @@ def markdown(table, scene, notes):
              "filling height H; wall time: one run on the stated ranks, fill included when the seed's",
              "packing was made by it.", "",
              "| case | family | seeds | mu_m | c | mu_m (c = 0) | R_c(H/2) [mm] | W(H/2) [mm] | drive ratio | "
-             "wall time per run | paper |", "|" + "---|" * 11]
+             "dt [us] | wall time per run | paper |", "|" + "---|" * 12]
     paper = {"dry": "mu_m = 0.14, c = 0", "willett_4.2nl": "band wider than dry, R_c unchanged",
              "willett_130nl": "widest band; c largest (Fig. 5b)", "willett_42nl": "c > 0 (Fig. 5b)",
              "willett_20nl": "c between 4.2 and 42 nl", "linear_irreversible": "much larger yield stress than 42 nl (Fig. 6)"}
     for _, row in table.iterrows():
-        lines.append("| {} | {} | {} | {} | {} | {} | {} | {} | {:.2f} | {:.0f} s ({} MPI ranks, {} grains) | {} |".format(
+        lines.append("| {} | {} | {} | {} | {} | {} | {} | {} | {:.2f} | {:.2f} | {:.0f} s ({} MPI ranks, {} grains) | {} |".format(
             row["case"], row["family"], row["seeds"], value(row, "mu_m"), value(row, "c", "Pa"),
             value(row, "mu_m_origin"), value(row, "R_c_0.50H", scale=1e-3), value(row, "W_0.50H", scale=1e-3),
-            row["drive_ratio"], row["wall_s_per_run"], row["nprocs"], row["grains"], paper.get(row["case"], "")))
+            row["drive_ratio"], row["dt_us"], row["wall_s_per_run"], row["nprocs"], row["grains"], paper.get(row["case"], "")))
     lines += ["", "Mappings (how each case is set up; the built-ins' reasons are in inputs/models/):", ""]
     lines += ["- `{}`: {}".format(row["case"], row["mapping"]) for _, row in table.iterrows()]
     lines += ["", "Figures: fig2_force_overlap_linear_irreversible.png, fig3_force_overlap_willett.png,",

@@ -87,48 +87,73 @@ def deck(liggghts, packing, t_shear, nprocs, model, scene, **extra):
     return splitbottom_runs.shear_loops(text)[0], text  # before any output
 
 
-def deck_dt(r_min=0.733e-3, density=2000.0, kn=100.0, gamma_n=2e-3, dt_frac=50):
-    """The deck's time step (in.splitbottom): t_c / 50 of the smallest pair."""
+def deck_dt(r_min=0.733e-3, density=2000.0, kn=100.0, gamma_n=2e-3, dt_frac=25):
+    """The deck's time step (in.splitbottom): t_c / 25 of the smallest pair."""
     m_eff = density * 4.0 / 3.0 * np.pi * r_min ** 3 / 2
     return np.pi / np.sqrt(kn / m_eff - (gamma_n / (2 * m_eff)) ** 2) / dt_frac
 
 
-def profile(liggghts, packing, t_shear, scene):
-    """perf record of the deck's dry shear on one rank; self time grouped by what it is for."""
+PROFILE_GROUPS = [
+    ("pair: contact models", r"ContactModels::(Normal|Tangential|Cohesion|Rolling|Surface)Model"),
+    ("pair: loop (Granular::compute_force)", r"PairStyles::Granular"),
+    ("mesh walls: contacts, history, neighbour lists",
+     r"FixWallGran|FixContactHistoryMesh|TriMesh|FixNeighlistMesh|resolve|memset"),
+    ("mesh walls: rotation (move/mesh)", r"rotate|MultiNodeMesh|MeshMover|GeneralContainer|vec_quat"),
+    ("integration, gravity, glued grains (fix move)", r"FixNVESphere|FixGravity|FixMove"),
+    ("neighbour lists, communication, seam", r"Neighbor|NeighList|Comm|AtomVec|Domain|pack_|unpack_|Sector|Irregular"),
+    ("MPI library (messages and waiting for the other rank)", r"^(libmpi|libopen-pal|mca_)"),
+    ("kernel, other", r"."),
+]
+
+
+def group_profile(report):
+    """perf report --sort pid,dso,symbol --stdio: self time grouped by what it is for, over all
+    ranks (`percent`) and, with several processes, per rank (`rank K`: share of that rank's
+    samples; ranks in the order of their pids)."""
+    rows = []
+    for line in report.splitlines():
+        m = re.match(r"\s+([\d.]+)%\s+(\d+):\S+\s+(\S+)\s+\[[.k]\]\s+(.*\S)", line)
+        if m:
+            rows.append((float(m.group(1)), int(m.group(2)), m.group(3), m.group(4)))
+    names = [name for name, _ in PROFILE_GROUPS]
+    pids = sorted({pid for _, pid, _, _ in rows})
+    totals = {(name, pid): 0.0 for name in names for pid in pids}
+    for share, pid, dso, symbol in rows:
+        for name, pattern in PROFILE_GROUPS:
+            if re.search(pattern, dso if pattern.startswith("^") else symbol):
+                totals[(name, pid)] += share
+                break
+    frame = pd.DataFrame({"what": names})
+    frame["percent"] = [round(sum(totals[(n, p)] for p in pids), 1) for n in names]
+    if len(pids) > 1:
+        for k, pid in enumerate(pids):
+            rank_total = sum(totals[(n, pid)] for n in names) or 1.0
+            frame["rank {}".format(k)] = [round(100 * totals[(n, pid)] / rank_total, 1) for n in names]
+    return frame
+
+
+def profile(liggghts, packing, t_shear, scene, nprocs=1):
+    """perf record of the deck's dry shear on `nprocs` ranks; self time grouped by what it is for."""
     if not shutil.which("perf"):
         print("no perf (apt-get install linux-perf): no profile")
         return None
     work = os.path.join(ROOT, "runs", "bench_shear_speed", "profile")
     os.makedirs(work, exist_ok=True)
     data = os.path.join(work, "perf.data")
-    cmd = ["perf", "record", "-F", "999", "-o", data, liggghts, "-in", splitbottom_runs.DECK, "-log", "none",
+    cmd = [liggghts, "-in", splitbottom_runs.DECK, "-log", "none",
            "-var", "here", splitbottom_runs.INPUTS, "-var", "scene", scene, "-var", "fill", "0", "-var", "packing", packing,
            "-var", "out", os.path.join(work, "out"), "-var", "t_shear", str(t_shear),
            "-var", "t_avg", str(t_shear / 6), "-var", "dt_out", str(t_shear / 6)]
-    subprocess.run(cmd, cwd=work, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True)
-    report = subprocess.run(["perf", "report", "-i", data, "--no-children", "--sort", "symbol", "--stdio"],
+    if nprocs > 1:
+        cmd = run_cases.mpi_command(nprocs) + cmd
+    # perf follows mpirun's children: every rank is sampled.
+    subprocess.run(["perf", "record", "-F", "999", "-o", data, "--"] + cmd, cwd=work, env=run_cases.mpi_env(),
+                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True)
+    report = subprocess.run(["perf", "report", "-i", data, "--no-children", "--sort", "pid,dso,symbol", "--stdio"],
                             capture_output=True, text=True).stdout
-    rows = []
-    for line in report.splitlines():
-        m = re.match(r"\s+([\d.]+)%\s+\[[.k]\]\s+(.*\S)", line)
-        if m:
-            rows.append((float(m.group(1)), m.group(2)))
-    groups = [("pair: contact models", r"ContactModels::(Normal|Tangential|Cohesion|Rolling|Surface)Model"),
-              ("pair: loop (Granular::compute_force)", r"PairStyles::Granular"),
-              ("mesh walls: contacts, history, neighbour lists",
-               r"FixWallGran|FixContactHistoryMesh|TriMesh|FixNeighlistMesh|resolve|memset"),
-              ("mesh walls: rotation (move/mesh)", r"rotate|MultiNodeMesh|MeshMover|GeneralContainer|vec_quat"),
-              ("integration, gravity, glued grains (fix move)", r"FixNVESphere|FixGravity|FixMove"),
-              ("neighbour lists, communication, seam",
-               r"Neighbor|NeighList|Comm|AtomVec|Domain|pack_|unpack_|Sector|Irregular"),
-              ("kernel, MPI, other", r".")]
-    totals = {name: 0.0 for name, _ in groups}
-    for share, symbol in rows:
-        for name, pattern in groups:
-            if re.search(pattern, symbol):
-                totals[name] += share
-                break
-    frame = pd.DataFrame({"what": list(totals), "percent": [round(v, 1) for v in totals.values()]})
+    # mpirun's own samples are not the run's
+    report = "\n".join(line for line in report.splitlines() if ":mpirun " not in line and ":orted " not in line)
+    frame = group_profile(report)
     print(frame.to_string(index=False))
     return frame
 
@@ -143,9 +168,13 @@ def main(argv=None):
     p.add_argument("--rounds", type=int, default=3)
     p.add_argument("--steps", type=int, default=6000, help="timed steps of each run")
     p.add_argument("--profile", action="store_true")
+    p.add_argument("--profile-np", type=int, default=1, help="ranks of the profiled run (default 1)")
     p.add_argument("--before", help="a `liggghts` built from an earlier commit: its deck runs are added "
                                     "(with the neighbour skin of then, 0.5 r_max), as `deck, before`")
     p.add_argument("--out", default=os.path.join(ROOT, "bench", "results"))
+    p.add_argument("--group-report", metavar="FILE",
+                   help="no runs: group FILE (`perf report --no-children --sort pid,dso,symbol --stdio` of a "
+                        "running deck, e.g. perf record -p PIDS) into OUT/<name>_profile.csv")
     p.add_argument("--from-csv", action="store_true", help="no runs: ratios and figure from OUT/shear_speed.csv")
     args = p.parse_args(argv)
     started = time.time()
@@ -153,6 +182,12 @@ def main(argv=None):
     if args.packing is None:
         args.packing = os.path.join(ROOT, "runs", "packings", "demo_sector90.data") if args.scene == "demo" else \
             os.path.join(ROOT, "runs", "paper", "paper", "packings_s15485863", "paper_sector90.data")
+    if args.group_report:
+        frame = group_profile(open(args.group_report).read())
+        frame.to_csv(os.path.join(args.out, args.name + "_profile.csv"), index=False)
+        benchmeta.write_meta(args.out, args.name + "_profile", started)
+        print(frame.to_string(index=False))
+        return
     if args.from_csv:
         table = pd.read_csv(os.path.join(args.out, args.name + ".csv"))
         args.rounds, args.before = int(table["round"].max()) + 1, (table["build"] == "before").any()
@@ -188,7 +223,7 @@ def main(argv=None):
     table.to_csv(os.path.join(args.out, args.name + ".csv"), index=False)
     report(table, args)
     if args.profile:
-        frame = profile(args.liggghts, packing, t_shear, args.scene)
+        frame = profile(args.liggghts, packing, t_shear, args.scene, args.profile_np)
         if frame is not None:
             frame.to_csv(os.path.join(args.out, args.name + "_profile.csv"), index=False)
     benchmeta.write_meta(args.out, args.name, started)

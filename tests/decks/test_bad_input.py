@@ -112,11 +112,11 @@ run 20000 pre no
     assert "contact_distance_factor" in proc.stdout
 
 
-@pytest.mark.parametrize("divisions,warned", [(8, True), (50, False)], ids=["t_c/8", "t_c/50"])
+@pytest.mark.parametrize("divisions,warned", [(8, True), (25, False)], ids=["t_c/8", "t_c/25"])
 def test_step_beyond_the_contact_distance_reserve_is_warned(liggghts, tmp_path, divisions, warned):
     """A 0.5 m/s impact of 4.2 nl bridges: at t_c/8 a step (40 um) exceeds the 10% by which the
     contact distance reaches beyond s_crit (19 um), so the rupture can be missed: one warning
-    that says so and names a factor; at the decks' t_c/50 (6 um) none."""
+    that says so and names a factor; at the decks' t_c/25 (13 um) none."""
     t_c = 6.43e-4  # s: pi sqrt(m*/k) of two 1 mm grains of density 2000 on k = 100 N/m
     dt = t_c / divisions
     variables = dict(cohesion="willett", Vb=4.2e-12, target="pair", dt=dt, nsteps=int(6e-3 / dt),

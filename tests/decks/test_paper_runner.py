@@ -57,7 +57,7 @@ def test_runner_writes_figures_and_table_and_skips_what_is_done(liggghts, tmp_pa
 def test_a_run_cut_short_goes_on_from_its_restart_file(liggghts, tmp_path):
     """The runner killed in the middle of a run's shear stage (as at the end of a session), then
     started again: the run goes on from its newest restart file, its wall time adds the attempts."""
-    first = subprocess.Popen(command(liggghts, tmp_path, "dry", "--restart-every", "600"),
+    first = subprocess.Popen(command(liggghts, tmp_path, "dry", "--restart-every", "300"),
                              stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT, start_new_session=True)
     out = tmp_path / "runs" / "tiny" / "dry_s15485863"
     deadline = time.time() + 300
@@ -67,13 +67,29 @@ def test_a_run_cut_short_goes_on_from_its_restart_file(liggghts, tmp_path):
     os.killpg(first.pid, signal.SIGKILL)  # perhaps while restart.1 is written: then restart.0 serves
     first.wait()
     assert not (tmp_path / "results" / "tiny" / "runs" / "dry_s15485863" / "summary.json").exists()
-    second = runner(liggghts, tmp_path, "dry", "--restart-every", "600")
+    # a restart file does not hold the time step: the run goes on with its own, not another
+    other = subprocess.run(command(liggghts, tmp_path, "dry", "--restart-every", "300", "--var", "dt_frac=30"),
+                           capture_output=True, text=True)
+    assert other.returncode != 0 and "was started at dt = t_c/25; it cannot go on with --var dt_frac=30" in other.stderr
+    second = runner(liggghts, tmp_path, "dry", "--restart-every", "300")
     assert "dry seed 15485863: resuming from" in second and "(attempt 2)" in second
     summary = json.load(open(tmp_path / "results" / "tiny" / "runs" / "dry_s15485863" / "summary.json"))
-    # the parts of both attempts cover the shear stage (2,472 steps; a part cut short is not counted)
-    assert summary["attempts"] == 2 and 2472 <= summary["shear_steps"] < 2472 + 600
+    # the parts of both attempts cover the shear stage (1,236 steps; a part cut short is not counted)
+    assert summary["attempts"] == 2 and 1236 <= summary["shear_steps"] < 1236 + 300
     attempts = json.load(open(str(out) + "_work/attempts.json"))
     assert summary["wall_s"] == sum(a["wall_s"] for a in attempts) and attempts[0]["wall_s"] > 0
+
+
+def test_a_resumed_run_keeps_its_time_step(tmp_path):
+    """The step a run was started with, t_c/dt, from its run_info.json (what a resumed run is given)."""
+    sys.path.insert(0, os.path.join(ROOT, "bench"))
+    import paper
+    import numpy as np
+    m_eff = 2000 * 4 / 3 * np.pi * 0.733e-3 ** 3 / 2
+    t_c = np.pi / np.sqrt(100 / m_eff - (2e-3 / (2 * m_eff)) ** 2)
+    info = {"density": 2000, "r_min": 0.733e-3, "kn": 100, "gamma_n": 2e-3, "dt": t_c / 50}
+    (tmp_path / "run_info.json").write_text(json.dumps(info))
+    assert paper.step_fraction_of(str(tmp_path)) == pytest.approx(50, rel=1e-12)
 
 
 def test_deck_variables_for_a_candidate_series():

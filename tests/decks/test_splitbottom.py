@@ -257,6 +257,8 @@ BAD = [
     ({"R_s": 0.2}, "need 0 < R_i < R_s < R_o"),
     ({"R_i": -0.01}, "need 0 < R_i < R_s < R_o"),
     ({"f_rot": 0}, "need f_rot > 0"),
+    ({"dt_frac": 3}, "dt_frac >= 5, fill_dt_frac >= 5"),
+    ({"fill_dt_frac": 2}, "dt_frac >= 5, fill_dt_frac >= 5"),
     ({"model": "nosuchmodel"}, "models/nosuchmodel.in"),
     ({"scene": "nosuchscene"}, "scenes/nosuchscene.in"),
 ]

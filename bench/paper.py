@@ -156,8 +156,10 @@ class Progress:
                 self.first = (now, pct)
             rate = (pct - self.first[1]) / (now - self.first[0]) if now > self.first[0] else 0.0
             eta = "ETA {:.0f} min".format((100.0 - pct) / rate / 60) if rate > 0 else "ETA unknown"
-            print("paper: {}: shear {:.1f}% done (t = {:.3f} s), {:.0f} min in, {}".format(
-                self.name, pct, float(shear.group(2)), (now - self.start) / 60, eta), flush=True)
+            # the step, not LIGGGHTS' time column: a run resumed from a restart file counts its
+            # time from the resumption
+            print("paper: {}: shear {:.1f}% done (step {}), {:.0f} min in, {}".format(
+                self.name, pct, shear.group(1), (now - self.start) / 60, eta), flush=True)
             self.last = now
         elif fill:
             print("paper: {}: filling, t = {:.3f} s, {:.0f} min in".format(

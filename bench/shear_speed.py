@@ -106,17 +106,22 @@ PROFILE_GROUPS = [
 ]
 
 
-def group_profile(report):
+def group_profile(report, nprocs=None):
     """perf report --sort pid,dso,symbol --stdio: self time grouped by what it is for, over all
     ranks (`percent`) and, with several processes, per rank (`rank K`: share of that rank's
-    samples; ranks in the order of their pids)."""
+    samples; ranks in the order of their pids). nprocs: keep the nprocs processes with the most
+    samples (the ranks; not the `shell` commands LIGGGHTS forks, which start under its name)."""
     rows = []
     for line in report.splitlines():
-        m = re.match(r"\s+([\d.]+)%\s+(\d+):\S+\s+(\S+)\s+\[[.k]\]\s+(.*\S)", line)
-        if m:
-            rows.append((float(m.group(1)), int(m.group(2)), m.group(3), m.group(4)))
+        m = re.match(r"\s+([\d.]+)%\s+(\d+):(\S+)\s+(\S+)\s+\[[.k]\]\s+(.*\S)", line)
+        if m and m.group(3).startswith("liggghts"):  # not mpirun, orted, perf or a `shell` command
+            rows.append((float(m.group(1)), int(m.group(2)), m.group(4), m.group(5)))
     names = [name for name, _ in PROFILE_GROUPS]
-    pids = sorted({pid for _, pid, _, _ in rows})
+    samples = {}
+    for share, pid, _, _ in rows:
+        samples[pid] = samples.get(pid, 0.0) + share
+    pids = sorted(sorted(samples, key=samples.get, reverse=True)[:nprocs or len(samples)])
+    rows = [row for row in rows if row[1] in pids]
     totals = {(name, pid): 0.0 for name in names for pid in pids}
     for share, pid, dso, symbol in rows:
         for name, pattern in PROFILE_GROUPS:
@@ -151,9 +156,7 @@ def profile(liggghts, packing, t_shear, scene, nprocs=1):
                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True)
     report = subprocess.run(["perf", "report", "-i", data, "--no-children", "--sort", "pid,dso,symbol", "--stdio"],
                             capture_output=True, text=True).stdout
-    # mpirun's own samples are not the run's
-    report = "\n".join(line for line in report.splitlines() if ":mpirun " not in line and ":orted " not in line)
-    frame = group_profile(report)
+    frame = group_profile(report, nprocs)
     print(frame.to_string(index=False))
     return frame
 

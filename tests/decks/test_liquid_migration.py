@@ -168,7 +168,7 @@ def sheared(liggghts, tmp_path_factory):
         output = run_splitbottom(liggghts, work, nprocs=nprocs, fill=2, out=out, **common)
         runs[nprocs] = (read_liquid_log(out), output)
     full, resumed = work / "restarts", work / "resumed"
-    run_splitbottom(liggghts, work, nprocs=2, fill=0, out=full, restart_every=1236, **common)
+    run_splitbottom(liggghts, work, nprocs=2, fill=0, out=full, restart_every=618, **common)
     output = run_splitbottom(liggghts, work, nprocs=2, fill=0, out=resumed, resume=1,
                              restart_file=full / "restart.0", **common)
     assert "resuming the shear stage from" in output
@@ -194,12 +194,12 @@ def test_total_liquid_is_conserved_in_the_sheared_sector(sheared, nprocs):
 
 
 def test_a_restart_split_keeps_the_liquid(sheared):
-    """Resumed from the restart file at step 3708 (restart.0: 1236, then 3708): same total, and at the
+    """Resumed from the restart file at step 1854 (restart.0: 618, then 1854): same total, and at the
     first logged step after it the same films and bridges as the uninterrupted run (the one step
     of stale mesh velocity after a restart, doc/splitbottom.md, moves a few grains only)."""
     full, _ = sheared["restarts"]
     resumed, _ = sheared["resumed"]
-    assert resumed["step"].iloc[0] > 3708 and resumed["step"].iloc[0] <= 3708 + 124
+    assert resumed["step"].iloc[0] > 1854 and resumed["step"].iloc[0] <= 1854 + 62  # logged every 62 steps
     np.testing.assert_allclose(resumed["total"], full["total"].iloc[0], rtol=TOTAL_RTOL)
     same = full[full["step"] == resumed["step"].iloc[0]].iloc[0]
     first = resumed.iloc[0]

@@ -153,29 +153,29 @@ def test_two_ranks(liggghts, packing, model):
 
 def test_resumed_run_goes_on_as_the_uninterrupted_one(liggghts, sector_packing):
     """-var restart_every / -var resume: a run cut short goes on from its last restart file.
-    The tiny quarter on 2 ranks, restart files every 618 steps (one output interval), resumed
-    from the one at step 1854 (restart.0: 618, 1236, 1854 in turn): at that step the resumed run
+    The tiny quarter on 2 ranks, restart files every 309 steps (one output interval), resumed
+    from the one at step 927 (restart.0: 309, 618, 927 in turn): at that step the resumed run
     holds the same grains in the same state as the uninterrupted run (to the dumps' 6 digits); at the end they agree to
     what one step's tangential force on the rotating meshes leaves (LIGGGHTS keeps no mesh
     velocity in its restart files), far below the grains' motion."""
     work, n_grains = sector_packing
     full, resumed = work / "uninterrupted", work / "resumed"
     common = dict(nprocs=2, scene="tiny", model="willett", sector=90, fill=0, packing_dir=work / "packings")
-    run_splitbottom(liggghts, work, out=full, restart_every=618, **common)
+    run_splitbottom(liggghts, work, out=full, restart_every=309, **common)
     assert sorted(f for f in os.listdir(full) if f.startswith("restart.")) == ["restart.0", "restart.1"]
     output = run_splitbottom(liggghts, work, out=resumed, resume=1, restart_file=full / "restart.0", **common)
     assert "resuming the shear stage from" in output and "in.splitbottom: done" in output
     assert [os.path.basename(p) for p in snapshots(str(resumed), "particles")] == \
-        ["particles.1854.dump", "particles.2472.dump"]
+        ["particles.927.dump", "particles.1236.dump"]
     assert json.load(open(resumed / "run_info.json"))["window"] == json.load(open(full / "run_info.json"))["window"]
     # dumps hold 6 digits: a grain mapped through the seam matches to its last digit (1e-7 m)
-    for step, tolerance in ((1854, 1e-6), (2472, 1e-4)):
+    for step, tolerance in ((927, 1e-6), (1236, 1e-4)):
         a, b = (into_sector(read.read_dump(str(d / "particles.{}.dump".format(step))).sort_values("id"), 90)
                 for d in (full, resumed))
         assert list(a["id"]) == list(b["id"])
         moved = np.abs(a[["x", "y", "z"]].to_numpy() - b[["x", "y", "z"]].to_numpy()).max()
         assert moved <= tolerance, (step, moved)
-        if step == 1854:
+        if step == 927:
             for columns, digits in ((["vx", "vy", "vz"], 1e-5), (["omegax", "omegay", "omegaz"], 1e-3)):
                 assert np.abs(a[columns].to_numpy() - b[columns].to_numpy()).max() <= digits, columns
 

@@ -253,7 +253,7 @@ def parse(argv=None):
                    help="seconds between the progress lines of a run (default 600)")
     p.add_argument("--restart-every", type=int, default=None,
                    help="steps between the restart files of a run's shear stage (default: 100000 for "
-                        "the paper scene, about 30 min of it; none for demo and tiny)")
+                        "the paper scene, about 13 min of it on 2 cores; none for demo and tiny)")
     p.add_argument("--liggghts", default=os.path.join(ROOT, "build", "liggghts"))
     p.add_argument("--runs", default=os.path.join(ROOT, "runs", "paper"), help="dumps and packings")
     p.add_argument("--results", default=os.path.join(ROOT, "results", "paper"), help="what is committed")

@@ -1,0 +1,79 @@
+"""The benchmarks' parsers, on inputs made here: a perf report grouped per rank
+(bench/shear_speed.py), the time step of a restart file's header (bench/balance_cost.py), the
+facts of a packing (bench/fill_step.py)."""
+import os
+import struct
+import sys
+
+import numpy as np
+import pandas as pd
+import pytest
+
+import run_cases  # noqa: F401  (puts the repository on sys.path)
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, os.path.join(ROOT, "bench"))
+import balance_cost  # noqa: E402
+import fill_step  # noqa: E402
+import shear_speed  # noqa: E402
+
+REPORT = """# Samples: 1K of event 'cpu-clock'
+#
+    30.00%    101:liggghts_abc    liggghts_abc         [.] LIGGGHTS::PairStyles::Granular<X>::compute_force
+    20.00%    102:liggghts_abc    liggghts_abc         [.] LIGGGHTS::PairStyles::Granular<X>::compute_force
+    10.00%    101:liggghts_abc    liggghts_abc         [.] LIGGGHTS::ContactModels::TangentialModel<2>::surfacesIntersect
+    25.00%    102:liggghts_abc    mca_btl_vader.so     [.] 0x00000000000878b5
+     5.00%    101:liggghts_abc    libliggghts.so.3.8.0 [.] LAMMPS_NS::FixMove::initial_integrate
+     4.00%    103:liggghts_abc    libc.so.6            [.] __memmove_avx_unaligned
+     6.00%    104:mpirun          mpirun               [.] opal_progress
+"""
+
+
+def test_perf_report_grouped_per_rank():
+    frame = shear_speed.group_profile(REPORT, nprocs=2).set_index("what")
+    loop, models, mpi = ("pair: loop (Granular::compute_force)", "pair: contact models",
+                         "MPI library (messages and waiting for the other rank)")
+    # mpirun's samples and the third (forked) process are not the ranks'
+    assert list(frame.columns) == ["percent", "rank 0", "rank 1"]
+    assert frame.loc[loop, "percent"] == 50.0 and frame.loc[mpi, "percent"] == 25.0
+    # rank 0 (pid 101): 30 + 10 + 5 samples; rank 1 (pid 102): 20 + 25
+    assert frame.loc[loop, "rank 0"] == pytest.approx(100 * 30 / 45, abs=0.05)
+    assert frame.loc[models, "rank 0"] == pytest.approx(100 * 10 / 45, abs=0.05)
+    assert frame.loc[mpi, "rank 1"] == pytest.approx(100 * 25 / 45, abs=0.05)
+    assert frame["rank 0"].sum() == pytest.approx(100, abs=0.2)
+    everything = shear_speed.group_profile(REPORT)
+    assert "rank 2" in everything.columns and "rank 3" not in everything.columns
+
+
+def restart_header(step):
+    def string(flag, text):
+        data = text.encode() + b"\0"
+        return struct.pack("<ii", flag, len(data)) + data
+    return (string(0, "Version LIGGGHTS-PUBLIC 3.8.0") + struct.pack("<iiiiii", 1, 4, 2, 4, 3, 8)
+            + string(4, "si") + struct.pack("<iq", 5, step) + struct.pack("<ii", 6, 3))
+
+
+def test_restart_file_step(tmp_path):
+    path = tmp_path / "restart.0"
+    path.write_bytes(restart_header(500000) + b"\0" * 64)
+    assert balance_cost.restart_step(str(path)) == 500000
+    other = tmp_path / "not_a_restart"
+    other.write_bytes(struct.pack("<ii", 0, 3) + b"ab\0" + b"\0" * 64)
+    with pytest.raises(SystemExit):
+        balance_cost.restart_step(str(other))
+
+
+def test_packing_facts():
+    """Grains of radius 1 mm on a square lattice (spacing 2 mm) in a 90 degree sector, 10 layers:
+    the bed's top is the top layer's tops, the bulk solid fraction that of the lattice, pi/6."""
+    r, rows = 1e-3, []
+    for layer in range(10):
+        for x in np.arange(0.0013, 0.05, 2e-3):
+            for y in np.arange(0.0013, 0.05, 2e-3):
+                if 0.0147 + 4e-3 < np.hypot(x, y) < 0.05 - 4e-3:
+                    rows.append((len(rows) + 1, 2 if layer == 0 else 1, 2 * r, 2000, x, y, r + 2 * r * layer))
+    grains = pd.DataFrame(rows, columns=["id", "type", "diameter", "density", "x", "y", "z"])
+    facts = fill_step.packing_facts(grains, r_max=1e-3, R_i=0.0147, R_o=0.05)
+    assert facts["grains"] == len(rows) and facts["glued"] == (grains["type"] == 2).sum()
+    assert facts["bed_height_mm"] == pytest.approx(20.0)
+    assert facts["bulk_solid_fraction"] == pytest.approx(np.pi / 6, rel=0.08)

@@ -54,6 +54,8 @@ STUDIES = [
      "same_physics_fill25_dt25_vs_deck.csv", None, None),
     ("same_physics_fill25_vs_fill50", "12c. The filling's step alone: the demo series sheared at t_c/25",
      "same_physics_fill25_vs_fill50.csv", None, None),
+    ("core_memory", "13. The two cores: memory latency and arithmetic, each alone and both busy", "core_memory.csv",
+     None, None),
 ]
 
 

@@ -1,6 +1,6 @@
 """The benchmarks' parsers, on inputs made here: a perf report grouped per rank
 (bench/shear_speed.py), the time step of a restart file's header (bench/balance_cost.py), the
-facts of a packing (bench/fill_step.py)."""
+facts of a packing (bench/fill_step.py); the core-speed kernels (bench/core_memory.py) on tiny sizes."""
 import os
 import struct
 import sys
@@ -77,3 +77,18 @@ def test_packing_facts():
     assert facts["grains"] == len(rows) and facts["glued"] == (grains["type"] == 2).sum()
     assert facts["bed_height_mm"] == pytest.approx(20.0)
     assert facts["bulk_solid_fraction"] == pytest.approx(np.pi / 6, rel=0.08)
+
+
+def test_core_memory_kernels_give_a_time_per_load_on_each_core(tmp_path):
+    """bench/core_memory.py end to end on tiny sizes: one row per kernel and working set, for
+    each core alone and all at once, with positive times and the slower core named."""
+    import core_memory
+    core_memory.main(["--repeats", "1", "--loads", "20000", "--sizes", "16,64", "--out", str(tmp_path)])
+    table = pd.read_csv(tmp_path / "core_memory.csv")
+    cores = sorted(os.sched_getaffinity(0))
+    assert len(table) == 3 * 2  # flops and two working sets, alone and together
+    for c in cores:
+        assert (table["core{}_ns".format(c)] > 0).all()
+    assert (table["slowest_over_fastest"] >= 1.0).all()
+    assert set(table["slowest_core"]) <= set(cores)
+    assert (tmp_path / "core_memory.meta.json").exists()

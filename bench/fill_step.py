@@ -29,14 +29,6 @@ SETTLED = re.compile(r"^in\.splitbottom: settled at t = ([\d.e+-]+) s", re.M)
 DT = re.compile(r"^timestep ([\d.e+-]+)\s*$", re.M)
 
 
-def read_packing(path):
-    """Grains of a LIGGGHTS data file (atom style sphere: id type diameter density x y z)."""
-    text = open(path).read()
-    rows = text[text.index("Atoms"):text.index("Velocities")].splitlines()[2:]
-    values = np.array([[float(v) for v in line.split()[:7]] for line in rows if line.strip()])
-    return pd.DataFrame(values, columns=["id", "type", "diameter", "density", "x", "y", "z"])
-
-
 def packing_facts(grains, r_max, R_i, R_o):
     """Bed height (median height of the top 2% of grain tops) and the bulk solid fraction
     (grain volume with centres in the middle half of the bed, 3 r_max from the cylinders, over
@@ -90,13 +82,14 @@ def main(argv=None):
             if not data:
                 continue
             row = {"series": which, "seed": seed}
-            row.update(packing_facts(read_packing(data[0]), args.r_max, args.R_i, args.R_o))
+            row.update(packing_facts(splitbottom_runs.read_packing(data[0])[0], args.r_max, args.R_i, args.R_o))
             row.update(fill_log(runs, args.scene, seed))
             rows.append(row)
     frame = pd.DataFrame(rows)
     seeds = set(frame.loc[frame.series == "reference", "seed"]) & set(frame.loc[frame.series == "candidate", "seed"])
     frame = frame[frame.seed.isin(seeds)].sort_values(["series", "seed"])
     frame.insert(0, "change", args.label)
+    os.makedirs(args.out, exist_ok=True)
     frame.to_csv(os.path.join(args.out, "fill_step.csv"), index=False)
     benchmeta.write_meta(args.out, "fill_step", started)
     print(frame.to_string(index=False))

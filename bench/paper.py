@@ -111,8 +111,7 @@ def step_fraction_of(out):
     the time step and the deck sets it from dt_frac, so a run resumed after the deck's default
     changed is given its own."""
     info = json.load(open(os.path.join(out, "run_info.json")))
-    m_eff = info["density"] * 4.0 / 3.0 * np.pi * info["r_min"] ** 3 / 2
-    t_c = np.pi / np.sqrt(info["kn"] / m_eff - (info["gamma_n"] / (2 * m_eff)) ** 2)
+    t_c = splitbottom_runs.contact_time(info["density"], info["r_min"], info["kn"], info["gamma_n"])
     return t_c / info["dt"]
 
 

@@ -58,13 +58,11 @@ def packing_of(liggghts, path):
     return path
 
 
-def packing_facts(path):
-    """(dt of the deck, box top that centres the bed's median height for a z cut)."""
-    text = open(path).read()
-    zlo = float(re.search(r"([-\d.e+]+) [-\d.e+]+ zlo zhi", text).group(1))
-    atoms = text[text.index("Atoms"):text.index("Velocities")].splitlines()[2:]
-    z = np.array([float(line.split()[6]) for line in atoms if line.strip()])
-    return 2 * np.median(z) - zlo
+def box_top_for_cut(path):
+    """The box top that puts the middle of the box at the packing's median grain height: the
+    stock loop's `processors 1 1 2` then cuts at equal grain counts, as the deck's zbalance does."""
+    grains, zlo = splitbottom_runs.read_packing(path)
+    return 2 * float(np.median(grains["z"])) - zlo
 
 
 def stock_loop(binary, packing, ztop, dt, steps, nprocs, model, scene):
@@ -89,8 +87,7 @@ def deck(liggghts, packing, t_shear, nprocs, model, scene, **extra):
 
 def deck_dt(r_min=0.733e-3, density=2000.0, kn=100.0, gamma_n=2e-3, dt_frac=25):
     """The deck's time step (in.splitbottom): t_c / 25 of the smallest pair."""
-    m_eff = density * 4.0 / 3.0 * np.pi * r_min ** 3 / 2
-    return np.pi / np.sqrt(kn / m_eff - (gamma_n / (2 * m_eff)) ** 2) / dt_frac
+    return splitbottom_runs.contact_time(density, r_min, kn, gamma_n) / dt_frac
 
 
 PROFILE_GROUPS = [
@@ -199,7 +196,7 @@ def main(argv=None):
     args.liggghts = os.path.abspath(args.liggghts)
     args.before = os.path.abspath(args.before) if args.before else None
     packing = os.path.abspath(packing_of(args.liggghts, args.packing))
-    ztop = packing_facts(packing)
+    ztop = box_top_for_cut(packing)
     dt = deck_dt()
     t_shear = args.steps * dt * 6 / 5  # the first 5/6 of the stage come before any output: timed
     configs = [("stock loop", "stock binary", "dry"), ("stock loop", "ours", "dry"), ("stock loop", "ours", "willett"),

@@ -1,8 +1,11 @@
 """One split-bottom run for the benchmarks: inputs/in.splitbottom through LIGGGHTS (serial or
 under mpirun, by run_cases.run_deck), and the loop times LIGGGHTS prints for each `run`."""
+import math
 import os
 import re
 import sys
+
+import pandas as pd
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "inputs", "verify"))
@@ -11,6 +14,22 @@ import run_cases  # noqa: E402
 INPUTS = os.path.join(ROOT, "inputs")
 DECK = os.path.join(INPUTS, "in.splitbottom")
 LOOP = re.compile(r"Loop time of ([\d.e+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
+
+
+def contact_time(density, r_min, kn, gamma_n):
+    """The deck's t_c (in.splitbottom): the damped linear contact of two of the smallest grains."""
+    m_eff = density * 4.0 / 3.0 * math.pi * r_min ** 3 / 2
+    return math.pi / math.sqrt(kn / m_eff - (gamma_n / (2 * m_eff)) ** 2)
+
+
+def read_packing(path):
+    """Grains of a LIGGGHTS data file (atom style sphere: id type diameter density x y z) and the
+    box's lower z."""
+    text = open(path).read()
+    zlo = float(re.search(r"([-\d.e+]+) [-\d.e+]+ zlo zhi", text).group(1))
+    rows = text[text.index("Atoms"):text.index("Velocities")].splitlines()[2:]
+    values = [[float(v) for v in line.split()[:7]] for line in rows if line.strip()]
+    return pd.DataFrame(values, columns=["id", "type", "diameter", "density", "x", "y", "z"]), zlo
 
 
 def loops(text):

@@ -16,6 +16,7 @@ sys.path.insert(0, os.path.join(ROOT, "bench"))
 import balance_cost  # noqa: E402
 import fill_step  # noqa: E402
 import shear_speed  # noqa: E402
+import splitbottom_runs  # noqa: E402
 
 REPORT = """# Samples: 1K of event 'cpu-clock'
 #
@@ -77,6 +78,34 @@ def test_packing_facts():
     assert facts["grains"] == len(rows) and facts["glued"] == (grains["type"] == 2).sum()
     assert facts["bed_height_mm"] == pytest.approx(20.0)
     assert facts["bulk_solid_fraction"] == pytest.approx(np.pi / 6, rel=0.08)
+
+
+def test_read_packing_and_the_box_top_for_an_equal_count_cut(tmp_path):
+    """A data file as write_data leaves it: the grains' columns and the box's lower z; the box top
+    that puts the grains' median height in the middle of the box."""
+    path = tmp_path / "packing.data"
+    path.write_text("LAMMPS data file via write_data\n\n3 atoms\n3 atom types\n\n"
+                    "-0.05 0.05 xlo xhi\n-0.05 0.05 ylo yhi\n-2.0e-03 6.0e-02 zlo zhi\n\nAtoms\n\n"
+                    "7 2 2.0e-03 2000 0.02 0.001 1.0e-03 0 0 0\n"
+                    "8 1 1.5e-03 2000 0.03 0.002 4.0e-03 0 0 0\n"
+                    "9 1 2.5e-03 2000 0.04 0.003 9.0e-03 0 0 0\n\nVelocities\n\n"
+                    "7 0 0 0 0 0 0\n8 0 0 0 0 0 0\n9 0 0 0 0 0 0\n")
+    grains, zlo = splitbottom_runs.read_packing(str(path))
+    assert zlo == pytest.approx(-2.0e-3)
+    assert list(grains["id"]) == [7, 8, 9] and list(grains["type"]) == [2, 1, 1]
+    assert list(grains["diameter"]) == pytest.approx([2.0e-3, 1.5e-3, 2.5e-3])
+    assert shear_speed.box_top_for_cut(str(path)) == pytest.approx(2 * 4.0e-3 + 2.0e-3)
+
+
+def test_the_deck_contact_time():
+    """t_c = pi / sqrt(k/m_eff - (gamma/2 m_eff)^2) of two of the smallest grains; without
+    damping, pi sqrt(m_eff/k)."""
+    m_eff = 2000 * 4 / 3 * np.pi * 0.733e-3 ** 3 / 2
+    assert splitbottom_runs.contact_time(2000, 0.733e-3, 100, 0.0) == pytest.approx(np.pi * np.sqrt(m_eff / 100))
+    damped = splitbottom_runs.contact_time(2000, 0.733e-3, 100, 2e-3)
+    assert damped == pytest.approx(np.pi / np.sqrt(100 / m_eff - (2e-3 / (2 * m_eff)) ** 2))
+    assert damped > splitbottom_runs.contact_time(2000, 0.733e-3, 100, 0.0)
+    assert shear_speed.deck_dt(dt_frac=25) == pytest.approx(damped / 25)
 
 
 def test_core_memory_kernels_give_a_time_per_load_on_each_core(tmp_path):

@@ -6,7 +6,8 @@ H/2, 3H/4, mu_m and c. For each, the mean paired difference (candidate - referen
 seed) against the seed-to-seed scatter of the reference (standard deviation over its seeds), and
 in units of its own standard error (z); chance alone puts about one observable in five outside
 one sigma with 3 seeds, and |z| > 2 in one in twenty. Also the
-shear stage's wall time, paired, for the speed-up.
+shear stage's wall time, paired, for the speed-up. With one seed in both (the paper scene),
+--scatter-from names a series of several seeds whose scatter judges the single difference.
 
     /usr/bin/python3 bench/same_physics.py --reference results/paper/demo --candidate DIR \\
         --cases dry,willett_42nl --name deck_speed [--label "what changed"]
@@ -39,15 +40,46 @@ def observables(summary):
     return values
 
 
-def compare(reference, candidate, cases):
+def seed_scatter(series, case):
+    """Observable -> standard deviation over the seeds of `case` in a series of 2 seeds or more."""
+    runs = [observables(s) for s, _, _ in paper_report.load(series).get(case, [])]
+    if len(runs) < 2:
+        return {}
+    return {key: float(np.std([r[key] for r in runs], ddof=1)) for key in runs[0]}
+
+
+def compare_one_seed(case, seed, ref, cand, yardstick):
+    """One seed in both series: the difference is one realization of chance (or of the change);
+    it is judged against the seed-to-seed scatter of another series (`yardstick`, e.g. the
+    3-seed demo series of the same case); the difference of two independent realizations has
+    a standard deviation of sqrt(2) times that scatter."""
+    rows = []
+    for key in ref:
+        row = {"case": case, "observable": key, "seeds": 1, "reference_mean": ref[key], "candidate_mean": cand[key]}
+        if key == "shear_loop_s":
+            row["speed_up"] = ref[key] / cand[key]
+        else:
+            scatter = yardstick.get(key, np.nan)
+            difference = cand[key] - ref[key]
+            row.update(mean_difference=difference, seed_scatter=scatter,
+                       within_scatter=bool(abs(difference) <= scatter) if scatter == scatter else np.nan,
+                       z=difference / (np.sqrt(2) * scatter) if scatter > 0 else np.nan)
+        rows.append(row)
+    return rows
+
+
+def compare(reference, candidate, cases, scatter_from=None):
     rows = []
     ref_runs, cand_runs = paper_report.load(reference), paper_report.load(candidate)
     for case in cases:
         ref = {s["seed"]: observables(s) for s, _, _ in ref_runs.get(case, [])}
         cand = {s["seed"]: observables(s) for s, _, _ in cand_runs.get(case, [])}
         seeds = sorted(set(ref) & set(cand))
+        if len(seeds) == 1 and scatter_from:
+            rows += compare_one_seed(case, seeds[0], ref[seeds[0]], cand[seeds[0]], seed_scatter(scatter_from, case))
+            continue
         if len(seeds) < 2:
-            print("{}: fewer than 2 seeds in both series, skipped".format(case))
+            print("{}: fewer than 2 seeds in both series (and no --scatter-from), skipped".format(case))
             continue
         for key in ref[seeds[0]]:
             a = np.array([ref[s][key] for s in seeds], dtype=float)
@@ -78,10 +110,12 @@ def main(argv=None):
     p.add_argument("--cases", default="dry,willett_42nl")
     p.add_argument("--name", required=True)
     p.add_argument("--label", default="")
+    p.add_argument("--scatter-from", help="with one seed in both series: the series (2 seeds or more) whose "
+                   "seed-to-seed scatter judges the difference, e.g. results/paper/demo")
     p.add_argument("--out", default=os.path.join(ROOT, "bench", "results"))
     args = p.parse_args(argv)
     started = time.time()
-    table = compare(args.reference, args.candidate, args.cases.split(","))
+    table = compare(args.reference, args.candidate, args.cases.split(","), args.scatter_from)
     table.insert(0, "change", args.label or args.name)
     path = os.path.join(args.out, "same_physics_{}.csv".format(args.name))
     table.to_csv(path, index=False, float_format="%.4g")

@@ -121,3 +121,19 @@ def test_core_memory_kernels_give_a_time_per_load_on_each_core(tmp_path):
     assert (table["slowest_over_fastest"] >= 1.0).all()
     assert set(table["slowest_core"]) <= set(cores)
     assert (tmp_path / "core_memory.meta.json").exists()
+
+
+def test_one_seed_difference_judged_by_another_series_scatter():
+    """bench/same_physics.py with one seed per series: the difference over sqrt(2) times the
+    yardstick's scatter is z; within_scatter compares it with one sigma; wall times give the
+    speed-up; an observable the yardstick lacks is left unjudged."""
+    import same_physics
+    ref = {"mu_m": 0.140, "W_0.50H_mm": 11.0, "c_Pa": 1.0, "shear_loop_s": 200.0}
+    cand = {"mu_m": 0.150, "W_0.50H_mm": 14.0, "c_Pa": 2.0, "shear_loop_s": 100.0}
+    rows = {r["observable"]: r for r in same_physics.compare_one_seed(
+        "dry", 1, ref, cand, {"mu_m": 0.016, "W_0.50H_mm": 1.75})}
+    assert rows["mu_m"]["z"] == pytest.approx(0.010 / (np.sqrt(2) * 0.016))
+    assert rows["mu_m"]["within_scatter"] is True
+    assert rows["W_0.50H_mm"]["within_scatter"] is False
+    assert rows["shear_loop_s"]["speed_up"] == pytest.approx(2.0)
+    assert rows["c_Pa"]["within_scatter"] != rows["c_Pa"]["within_scatter"]  # NaN: no yardstick

@@ -322,7 +322,7 @@ def main(argv=None):
             if (case, seed) not in pending:
                 print("paper: {} seed {}: done before, skipped".format(case.name, seed))
     written = paper_report.write(os.path.join(args.results, args.scene), args.scene, CASES)
-    print("paper: wrote {}".format(written))
+    print("paper: wrote {} and {}".format(written, paper_report.write_index(args.results)))
 
 
 if __name__ == "__main__":

@@ -45,6 +45,9 @@ def test_runner_writes_figures_and_table_and_skips_what_is_done(liggghts, tmp_pa
     locus = summary["yield_locus"]
     # the table's number is the run's, printed with its error (one seed: the fit's)
     assert "| dry | ours | 1 | {} |".format(report.with_error(locus["mu_m"], locus["mu_m_err"])) in text
+    # the index of every scale done: the same number, on the row of its scene
+    index = (tmp_path / "results" / "README.md").read_text()
+    assert "| dry | tiny | 1 | {} |".format(report.with_error(locus["mu_m"], locus["mu_m_err"])) in index
     assert summary["wall_s"] > 0 and 0.5 < summary["drive_ratio"] <= 1.05
     for name in ("fields.csv", "contacts_sample.csv"):
         assert (results / "runs" / "willett_42nl_s15485863" / name).stat().st_size > 1000

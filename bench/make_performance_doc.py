@@ -56,6 +56,8 @@ STUDIES = [
      "same_physics_fill25_vs_fill50.csv", None, None),
     ("core_memory", "13. The two cores: memory latency and arithmetic, each alone and both busy", "core_memory.csv",
      None, None),
+    ("paper_cost", "14. The paper scene end to end, against LIGGGHTS' own pair loop", "paper_cost.csv", None,
+     "paper_cost.png"),
 ]
 
 

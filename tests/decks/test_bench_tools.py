@@ -1,6 +1,7 @@
 """The benchmarks' parsers, on inputs made here: a perf report grouped per rank
 (bench/shear_speed.py), the time step of a restart file's header (bench/balance_cost.py), the
 facts of a packing (bench/fill_step.py); the core-speed kernels (bench/core_memory.py) on tiny sizes."""
+import json
 import os
 import struct
 import sys
@@ -137,3 +138,39 @@ def test_one_seed_difference_judged_by_another_series_scatter():
     assert rows["W_0.50H_mm"]["within_scatter"] is False
     assert rows["shear_loop_s"]["speed_up"] == pytest.approx(2.0)
     assert rows["c_Pa"]["within_scatter"] != rows["c_Pa"]["within_scatter"]  # NaN: no yardstick
+
+
+def loop_line(seconds, steps, atoms):
+    return "Loop time of {} on 2 procs for {} steps with {} atoms, finish time Tue Dec 15 10:30:17 2026\n".format(
+        seconds, steps, atoms)
+
+
+def test_paper_cost_from_the_logs_of_a_resumed_run(tmp_path):
+    """bench/paper_cost.py on a run made here: a first attempt that filled (two loops) and ran one
+    shear part, a second that ran another; the fill is the first attempt's loops before the
+    shear, the parts' rates are grain-steps over seconds, and the floor is the planned steps at
+    the stock loop's rate."""
+    import paper_cost
+    out = tmp_path / "runs" / "paper" / "dry_s15485863"
+    work = tmp_path / "runs" / "paper" / "dry_s15485863_work"
+    out.mkdir(parents=True)
+    work.mkdir()
+    (out / "run_info.json").write_text(json.dumps({"model": "dry", "dt": 1e-5, "t_shear": 2.0, "density": 2000,
+                                                   "r_min": 0.733e-3, "kn": 100, "gamma_n": 2e-3}))
+    (work / "log.attempt0").write_text("in.splitbottom: filling 1000 grains\n" + loop_line(60, 3000, 1000)
+                                       + loop_line(120, 3000, 1000) + "in.splitbottom: shearing\n"
+                                       + loop_line(100, 100000, 1000))
+    (work / "log.liggghts").write_text("in.splitbottom: shearing\n" + loop_line(50, 100000, 1000))
+    speed = tmp_path / "shear_speed.csv"
+    speed.write_text("round,where,build,model,nprocs,seconds,steps,grains,grain_steps_per_s\n"
+                     "0,stock loop,stock binary,dry,2,1,1,1,4e6\n0,stock loop,ours,dry,2,1,1,1,5e6\n"
+                     "0,stock loop,stock binary,dry,1,1,1,1,2e6\n")
+    paper_cost.main(["--runs", str(tmp_path / "runs"), "--shear-speed", str(speed), "--out", str(tmp_path)])
+    row = pd.read_csv(tmp_path / "paper_cost.csv").iloc[0]
+    assert row["fill_min"] == pytest.approx(3.0) and row["fill_steps"] == 6000
+    assert row["parts"] == 2 and row["steps_done"] == 200000 and row["shear_steps_planned"] == 200000
+    assert row["part_rate_min"] == pytest.approx(1e6) and row["part_rate_max"] == pytest.approx(2e6)
+    assert row["shear_min_at_fastest"] == pytest.approx(2e8 / 2e6 / 60, rel=1e-3)
+    assert row["floor_stock_loop_min"] == pytest.approx(2e8 / 4e6 / 60, rel=1e-3)
+    assert row["floor_our_build_loop_min"] == pytest.approx(2e8 / 5e6 / 60, rel=1e-3)
+    assert (tmp_path / "paper_cost.png").stat().st_size > 5000

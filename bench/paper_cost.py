@@ -1,0 +1,150 @@
+#!/usr/bin/env python3
+"""Study 14: what the paper scene costs end to end on this machine, from its runs' own logs, and
+the floor that LIGGGHTS' pair loop puts under it.
+
+For every run of `bench/paper.py --scene paper` in the given run directories: the filling (when
+that run made the packing), and each part of the shear stage between two restart files (100,000
+steps), with its rate in grain-steps per second. A long run shares the machine with builds,
+tests and benchmarks (and is stopped while some of them measure), so its parts' rates scatter;
+the shear stage's cost is given at the median part's rate and at the fastest part's (the
+nearest to an undisturbed run: the machine can slow a part down, hardly speed it up). The floor: the same grain-steps at the rate of LIGGGHTS' own dry loop
+on the same grains (study 8c, `bench/shear_speed.py --scene paper`: no walls, no glued layers,
+no seam, nothing but the pair style and the integration).
+
+    /usr/bin/python3 bench/paper_cost.py --runs /var/tmp/wetgran/paper /var/tmp/wetgran/paper25
+
+Writes bench/results/paper_cost.csv, paper_cost.png and paper_cost.meta.json.
+"""
+import argparse
+import glob
+import json
+import os
+import sys
+import time
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "bench"))
+import benchmeta  # noqa: E402
+import splitbottom_runs  # noqa: E402
+
+GOAL_MIN, LIMIT_MIN = 30, 45  # issue 11: the paper scene, dry, end to end on 2 cores
+
+
+def run_logs(work):
+    """The logs of a run's attempts in order (log.attempt0, 1, ..., then the last log.liggghts)."""
+    attempts = sorted(glob.glob(os.path.join(work, "log.attempt*")), key=lambda p: int(p.rsplit("attempt", 1)[1]))
+    last = os.path.join(work, "log.liggghts")
+    return attempts + ([last] if os.path.exists(last) else [])
+
+
+def fill_and_parts(logs):
+    """(fill seconds, fill steps, [(seconds, steps, grains) of each shear part]) over the attempts;
+    the fill is the loops before the shear stage of the attempt that filled."""
+    fill_s, fill_steps, parts = 0.0, 0, []
+    for log in logs:
+        text = open(log, errors="replace").read()
+        shear = text.find("in.splitbottom: shearing")
+        if "in.splitbottom: filling" in text:
+            filled = splitbottom_runs.loops(text[:shear] if shear >= 0 else text)
+            fill_s += sum(s for s, _, _ in filled)
+            fill_steps += sum(n for _, n, _ in filled)
+        parts += splitbottom_runs.shear_loops(text)
+    return fill_s, fill_steps, parts
+
+
+def floor_rate(shear_speed_csv, nprocs):
+    """LIGGGHTS' own dry loop on the paper quarter's grains (study 8c), grain-steps per second on
+    nprocs ranks: (stock binary, the same loop built by this package)."""
+    table = pd.read_csv(shear_speed_csv)
+    loop = table[(table["where"] == "stock loop") & (table["model"] == "dry") & (table["nprocs"] == nprocs)]
+    rate = loop.groupby("build")["grain_steps_per_s"].median()
+    return float(rate.get("stock binary", np.nan)), float(rate.get("ours", np.nan))
+
+
+def run_row(out, work, floor, label):
+    info = json.load(open(os.path.join(out, "run_info.json")))
+    fill_s, fill_steps, parts = fill_and_parts(run_logs(work))
+    rates = [n * g / s for s, n, g in parts if s > 0]
+    steps_total = round(info["t_shear"] / info["dt"])
+    grains = parts[-1][2] if parts else np.nan
+    done = sum(n for _, n, _ in parts)
+    rate = float(np.median(rates)) if rates else np.nan
+    fastest = max(rates) if rates else np.nan
+    stock, ours = floor
+    return {"run": label, "model": info["model"],
+            "dt_us": 1e6 * info["dt"], "t_c_over_dt": round(splitbottom_runs.contact_time(
+                info["density"], info["r_min"], info["kn"], info["gamma_n"]) / info["dt"], 2),
+            "grains": grains, "shear_steps_planned": steps_total, "steps_done": done, "parts": len(parts),
+            "part_rate_min": min(rates) if rates else np.nan, "part_rate_median": rate, "part_rate_max": fastest,
+            "shear_min_at_median": steps_total * grains / rate / 60,
+            "shear_min_at_fastest": steps_total * grains / fastest / 60,
+            "fill_min": fill_s / 60 if fill_steps else np.nan, "fill_steps": fill_steps or np.nan,
+            "floor_stock_loop_min": steps_total * grains / stock / 60,
+            "floor_our_build_loop_min": steps_total * grains / ours / 60}
+
+
+def figure(table, path):
+    fig, ax = plt.subplots(figsize=(9, 2.2 + 1.1 * len(table)))
+    labels = ["{}\nt_c/{:.0f}\n{}".format(r["model"], r["t_c_over_dt"], r["run"].split("/")[0])
+              for _, r in table.iterrows()]
+    y = np.arange(len(table))
+    ax.barh(y, table["shear_min_at_fastest"], color="tab:blue", label="shear stage at its fastest part's rate")
+    ax.barh(y, table["shear_min_at_median"] - table["shear_min_at_fastest"], left=table["shear_min_at_fastest"],
+            color="lightsteelblue", label="... at its median part's rate")
+    fill = table["fill_min"].fillna(0)
+    ax.barh(y, fill, left=table["shear_min_at_median"], color="tab:orange", label="filling (when the run made it)")
+    ax.scatter(table["floor_stock_loop_min"], y, marker="D", s=60, color="black", zorder=3,
+               label="LIGGGHTS' own dry loop, the same steps (stock binary)")
+    ax.scatter(table["floor_our_build_loop_min"], y, marker="D", s=60, color="white", edgecolor="black", zorder=3,
+               label="the same loop, this package's build")
+    for x, style in ((GOAL_MIN, ":"), (LIMIT_MIN, "--")):
+        ax.axvline(x, color="red", linestyle=style)
+    ax.text(GOAL_MIN, len(table) - 0.25, "aim 30 min ", color="red", va="bottom", ha="right")
+    ax.text(LIMIT_MIN, len(table) - 0.25, " at most 45", color="red", va="bottom", ha="left")
+    ax.set_yticks(y)
+    ax.set_yticklabels(labels)
+    ax.set_xlabel("minutes on 2 ranks (paper scene: 37,355 grains, 9 s of shear)")
+    ax.set_title("The paper scene end to end, against LIGGGHTS' own pair loop")
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.18), ncol=2, fontsize=8)
+    ax.set_ylim(-0.6, len(table) + 0.1)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("--runs", nargs="+", required=True, help="run directories of bench/paper.py (--runs)")
+    p.add_argument("--nprocs", type=int, default=2)
+    p.add_argument("--shear-speed", default=os.path.join(ROOT, "bench", "results", "shear_speed_paper.csv"))
+    p.add_argument("--out", default=os.path.join(ROOT, "bench", "results"))
+    args = p.parse_args(argv)
+    started = time.time()
+    floor = floor_rate(args.shear_speed, args.nprocs)
+    rows = []
+    for runs in args.runs:
+        for info in sorted(glob.glob(os.path.join(runs, "paper", "*", "run_info.json"))):
+            out = os.path.dirname(info)
+            if os.path.isdir(out + "_work"):
+                label = os.path.relpath(out, os.path.dirname(os.path.abspath(runs)))
+                rows.append(run_row(out, out + "_work", floor, label))
+    if not rows:
+        raise SystemExit("paper_cost: no paper-scene run in {}".format(", ".join(args.runs)))
+    table = pd.DataFrame(rows)
+    os.makedirs(args.out, exist_ok=True)
+    table.to_csv(os.path.join(args.out, "paper_cost.csv"), index=False, float_format="%.4g")
+    figure(table, os.path.join(args.out, "paper_cost.png"))
+    benchmeta.write_meta(args.out, "paper_cost", started)
+    with pd.option_context("display.width", 250, "display.max_columns", 30):
+        print(table.to_string(index=False))
+
+
+if __name__ == "__main__":
+    main()

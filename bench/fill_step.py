@@ -71,6 +71,7 @@ def main(argv=None):
     p.add_argument("--R-i", type=float, default=0.0147)
     p.add_argument("--R-o", type=float, default=0.050)
     p.add_argument("--r-max", type=float, default=1.467e-3)
+    p.add_argument("--name", default="fill_step", help="results name: bench/results/NAME.csv")
     p.add_argument("--out", default=os.path.join(ROOT, "bench", "results"))
     args = p.parse_args(argv)
     started = time.time()
@@ -90,8 +91,8 @@ def main(argv=None):
     frame = frame[frame.seed.isin(seeds)].sort_values(["series", "seed"])
     frame.insert(0, "change", args.label)
     os.makedirs(args.out, exist_ok=True)
-    frame.to_csv(os.path.join(args.out, "fill_step.csv"), index=False)
-    benchmeta.write_meta(args.out, "fill_step", started)
+    frame.to_csv(os.path.join(args.out, args.name + ".csv"), index=False)
+    benchmeta.write_meta(args.out, args.name, started)
     print(frame.to_string(index=False))
     means = frame.groupby("series")[["bed_height_mm", "bulk_solid_fraction", "settled_at_s", "fill_loop_s"]].agg(
         ["mean", "std"])

@@ -7,11 +7,13 @@ that run made the packing), and each part of the shear stage between two restart
 steps), with its rate in grain-steps per second. A long run shares the machine with builds,
 tests and benchmarks (and is stopped while some of them measure), so its parts' rates scatter;
 the shear stage's cost is given at the median part's rate and at the fastest part's (the
-nearest to an undisturbed run: the machine can slow a part down, hardly speed it up). The floor: the same grain-steps at the rate of LIGGGHTS' own dry loop
+nearest to an undisturbed run: the machine can slow a part down, hardly speed it up). A run that
+reused a packing made at another step is given the filling of a log made apart (--fill-log). The floor: the same grain-steps at the rate of LIGGGHTS' own dry loop
 on the same grains (study 8c, `bench/shear_speed.py --scene paper`: no walls, no glued layers,
 no seam, nothing but the pair style and the integration).
 
-    /usr/bin/python3 bench/paper_cost.py --runs /var/tmp/wetgran/paper /var/tmp/wetgran/paper25
+    /usr/bin/python3 bench/paper_cost.py --runs /var/tmp/wetgran/paper /var/tmp/wetgran/paper25 \
+        --fill-log /var/tmp/wetgran/paperfill25/log.liggghts
 
 Writes bench/results/paper_cost.csv, paper_cost.png and paper_cost.meta.json.
 """
@@ -19,6 +21,7 @@ import argparse
 import glob
 import json
 import os
+import re
 import sys
 import time
 
@@ -59,6 +62,16 @@ def fill_and_parts(logs):
     return fill_s, fill_steps, parts
 
 
+def fill_of_log(path):
+    """(fill minutes, fill steps, fill time step) of a deck's log that filled (e.g. a filling run
+    made apart, for runs that reused a packing made at another step)."""
+    text = open(path, errors="replace").read()
+    fill_s, fill_steps, _ = fill_and_parts([path])
+    start = text.find("in.splitbottom: filling")
+    steps = re.findall(r"^timestep ([\d.e+-]+)\s*$", text[:start], re.M)
+    return fill_s / 60, fill_steps, float(steps[-1])
+
+
 def floor_rate(shear_speed_csv, nprocs):
     """LIGGGHTS' own dry loop on the paper quarter's grains (study 8c), grain-steps per second on
     nprocs ranks: (stock binary, the same loop built by this package)."""
@@ -86,6 +99,7 @@ def run_row(out, work, floor, label):
             "shear_min_at_median": steps_total * grains / rate / 60,
             "shear_min_at_fastest": steps_total * grains / fastest / 60,
             "fill_min": fill_s / 60 if fill_steps else np.nan, "fill_steps": fill_steps or np.nan,
+            "fill_from": "this run" if fill_steps else "",
             "floor_stock_loop_min": steps_total * grains / stock / 60,
             "floor_our_build_loop_min": steps_total * grains / ours / 60}
 
@@ -99,7 +113,7 @@ def figure(table, path):
     ax.barh(y, table["shear_min_at_median"] - table["shear_min_at_fastest"], left=table["shear_min_at_fastest"],
             color="lightsteelblue", label="... at its median part's rate")
     fill = table["fill_min"].fillna(0)
-    ax.barh(y, fill, left=table["shear_min_at_median"], color="tab:orange", label="filling (when the run made it)")
+    ax.barh(y, fill, left=table["shear_min_at_median"], color="tab:orange", label="filling at the run's step")
     ax.scatter(table["floor_stock_loop_min"], y, marker="D", s=60, color="black", zorder=3,
                label="LIGGGHTS' own dry loop, the same steps (stock binary)")
     ax.scatter(table["floor_our_build_loop_min"], y, marker="D", s=60, color="white", edgecolor="black", zorder=3,
@@ -122,6 +136,8 @@ def figure(table, path):
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--runs", nargs="+", required=True, help="run directories of bench/paper.py (--runs)")
+    p.add_argument("--fill-log", action="append", default=[],
+                   help="the log of a filling made apart: it gives the fill of the runs at its step that have none")
     p.add_argument("--nprocs", type=int, default=2)
     p.add_argument("--shear-speed", default=os.path.join(ROOT, "bench", "results", "shear_speed_paper.csv"))
     p.add_argument("--out", default=os.path.join(ROOT, "bench", "results"))
@@ -132,12 +148,18 @@ def main(argv=None):
     for runs in args.runs:
         for info in sorted(glob.glob(os.path.join(runs, "paper", "*", "run_info.json"))):
             out = os.path.dirname(info)
-            if os.path.isdir(out + "_work"):
+            if os.path.isdir(out + "_work") and fill_and_parts(run_logs(out + "_work"))[2]:
                 label = os.path.relpath(out, os.path.dirname(os.path.abspath(runs)))
                 rows.append(run_row(out, out + "_work", floor, label))
     if not rows:
         raise SystemExit("paper_cost: no paper-scene run in {}".format(", ".join(args.runs)))
+    for log in args.fill_log:
+        minutes, steps, dt = fill_of_log(log)
+        for row in rows:
+            if not row["fill_from"] and abs(row["dt_us"] - 1e6 * dt) < 1e-6 * row["dt_us"]:
+                row.update(fill_min=minutes, fill_steps=steps, fill_from=log)
     table = pd.DataFrame(rows)
+    table["end_to_end_min_at_fastest"] = table["shear_min_at_fastest"] + table["fill_min"]
     os.makedirs(args.out, exist_ok=True)
     table.to_csv(os.path.join(args.out, "paper_cost.csv"), index=False, float_format="%.4g")
     figure(table, os.path.join(args.out, "paper_cost.png"))

@@ -174,3 +174,29 @@ def test_paper_cost_from_the_logs_of_a_resumed_run(tmp_path):
     assert row["floor_stock_loop_min"] == pytest.approx(2e8 / 4e6 / 60, rel=1e-3)
     assert row["floor_our_build_loop_min"] == pytest.approx(2e8 / 5e6 / 60, rel=1e-3)
     assert (tmp_path / "paper_cost.png").stat().st_size > 5000
+    assert row["end_to_end_min_at_fastest"] == pytest.approx(3.0 + 2e8 / 2e6 / 60, rel=1e-3)
+
+
+def test_paper_cost_takes_the_filling_of_a_log_made_apart(tmp_path):
+    """A run that reused a packing gets the filling of --fill-log when their steps are the same,
+    and not when they differ."""
+    import paper_cost
+    for name, dt in (("dry_s15485863", 1e-5), ("willett_42nl_s15485863", 2e-5)):
+        out = tmp_path / "runs" / "paper" / name
+        (out.parent / (name + "_work")).mkdir(parents=True)
+        out.mkdir()
+        (out / "run_info.json").write_text(json.dumps({"model": name.split("_s")[0], "dt": dt, "t_shear": 1.0,
+                                                       "density": 2000, "r_min": 0.733e-3, "kn": 100, "gamma_n": 2e-3}))
+        (out.parent / (name + "_work") / "log.liggghts").write_text(
+            "in.splitbottom: shearing\n" + loop_line(100, 100000, 1000))
+    fill = tmp_path / "fill.log"
+    fill.write_text("timestep 1e-05\nin.splitbottom: filling 1000 grains\n" + loop_line(120, 5000, 1000)
+                    + "in.splitbottom: shearing\n" + loop_line(1, 200, 1000))
+    speed = tmp_path / "shear_speed.csv"
+    speed.write_text("round,where,build,model,nprocs,seconds,steps,grains,grain_steps_per_s\n"
+                     "0,stock loop,stock binary,dry,2,1,1,1,4e6\n0,stock loop,ours,dry,2,1,1,1,5e6\n")
+    paper_cost.main(["--runs", str(tmp_path / "runs"), "--fill-log", str(fill), "--shear-speed", str(speed),
+                     "--out", str(tmp_path)])
+    table = pd.read_csv(tmp_path / "paper_cost.csv").set_index("model")
+    assert table.loc["dry", "fill_min"] == pytest.approx(2.0) and table.loc["dry", "fill_from"] == str(fill)
+    assert np.isnan(table.loc["willett_42nl", "fill_min"])

@@ -175,6 +175,7 @@ def main(argv=None):
     p.add_argument("--group-report", metavar="FILE",
                    help="no runs: group FILE (`perf report --no-children --sort pid,dso,symbol --stdio` of a "
                         "running deck, e.g. perf record -p PIDS) into OUT/<name>_profile.csv")
+    p.add_argument("--profile-name", help="with --group-report: write OUT/NAME_profile.csv (default: the scene's)")
     p.add_argument("--from-csv", action="store_true", help="no runs: ratios and figure from OUT/shear_speed.csv")
     args = p.parse_args(argv)
     started = time.time()
@@ -183,9 +184,10 @@ def main(argv=None):
         args.packing = os.path.join(ROOT, "runs", "packings", "demo_sector90.data") if args.scene == "demo" else \
             os.path.join(ROOT, "runs", "paper", "paper", "packings_s15485863", "paper_sector90.data")
     if args.group_report:
+        name = args.profile_name or args.name
         frame = group_profile(open(args.group_report).read())
-        frame.to_csv(os.path.join(args.out, args.name + "_profile.csv"), index=False)
-        benchmeta.write_meta(args.out, args.name + "_profile", started)
+        frame.to_csv(os.path.join(args.out, name + "_profile.csv"), index=False)
+        benchmeta.write_meta(args.out, name + "_profile", started)
         print(frame.to_string(index=False))
         return
     if args.from_csv:

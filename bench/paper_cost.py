@@ -8,9 +8,10 @@ steps), with its rate in grain-steps per second. A long run shares the machine w
 tests and benchmarks (and is stopped while some of them measure), so its parts' rates scatter;
 the shear stage's cost is given at the median part's rate and at the fastest part's (the
 nearest to an undisturbed run: the machine can slow a part down, hardly speed it up). A run that
-reused a packing made at another step is given the filling of a log made apart (--fill-log). The floor: the same grain-steps at the rate of LIGGGHTS' own dry loop
-on the same grains (study 8c, `bench/shear_speed.py --scene paper`: no walls, no glued layers,
-no seam, nothing but the pair style and the integration).
+reused a packing made at another step is given the filling of a log made apart (--fill-log).
+The floor: the same grain-steps at the rate of LIGGGHTS' own loop with the run's model on the
+same grains (study 8c, `bench/shear_speed.py --scene paper`: no walls, no glued layers, no seam,
+nothing but the pair style and the integration).
 
     /usr/bin/python3 bench/paper_cost.py --runs /var/tmp/wetgran/paper /var/tmp/wetgran/paper25 \
         --fill-log /var/tmp/wetgran/paperfill25/log.liggghts
@@ -72,16 +73,17 @@ def fill_of_log(path):
     return fill_s / 60, fill_steps, float(steps[-1])
 
 
-def floor_rate(shear_speed_csv, nprocs):
-    """LIGGGHTS' own dry loop on the paper quarter's grains (study 8c), grain-steps per second on
-    nprocs ranks: (stock binary, the same loop built by this package)."""
+def floor_rate(shear_speed_csv, nprocs, model):
+    """LIGGGHTS' own loop with `model` on the paper quarter's grains (study 8c), grain-steps per
+    second on nprocs ranks: (stock binary, the same loop built by this package); the stock binary
+    has no Willett model (nan)."""
     table = pd.read_csv(shear_speed_csv)
-    loop = table[(table["where"] == "stock loop") & (table["model"] == "dry") & (table["nprocs"] == nprocs)]
+    loop = table[(table["where"] == "stock loop") & (table["model"] == model) & (table["nprocs"] == nprocs)]
     rate = loop.groupby("build")["grain_steps_per_s"].median()
     return float(rate.get("stock binary", np.nan)), float(rate.get("ours", np.nan))
 
 
-def run_row(out, work, floor, label):
+def run_row(out, work, shear_speed_csv, nprocs, label):
     info = json.load(open(os.path.join(out, "run_info.json")))
     fill_s, fill_steps, parts = fill_and_parts(run_logs(work))
     rates = [n * g / s for s, n, g in parts if s > 0]
@@ -90,7 +92,7 @@ def run_row(out, work, floor, label):
     done = sum(n for _, n, _ in parts)
     rate = float(np.median(rates)) if rates else np.nan
     fastest = max(rates) if rates else np.nan
-    stock, ours = floor
+    stock, ours = floor_rate(shear_speed_csv, nprocs, info["model"])
     return {"run": label, "model": info["model"],
             "dt_us": 1e6 * info["dt"], "t_c_over_dt": round(splitbottom_runs.contact_time(
                 info["density"], info["r_min"], info["kn"], info["gamma_n"]) / info["dt"], 2),
@@ -109,13 +111,13 @@ def figure(table, path):
     labels = ["{}\nt_c/{:.0f}\n{}".format(r["model"], r["t_c_over_dt"], r["run"].split("/")[0])
               for _, r in table.iterrows()]
     y = np.arange(len(table))
-    ax.barh(y, table["shear_min_at_fastest"], color="tab:blue", label="shear stage at its fastest part's rate")
-    ax.barh(y, table["shear_min_at_median"] - table["shear_min_at_fastest"], left=table["shear_min_at_fastest"],
-            color="lightsteelblue", label="... at its median part's rate")
     fill = table["fill_min"].fillna(0)
-    ax.barh(y, fill, left=table["shear_min_at_median"], color="tab:orange", label="filling at the run's step")
+    ax.barh(y, table["shear_min_at_fastest"], color="tab:blue", label="shear stage at its fastest part's rate")
+    ax.barh(y, fill, left=table["shear_min_at_fastest"], color="tab:orange", label="filling at the run's step")
+    ax.barh(y, table["shear_min_at_median"] - table["shear_min_at_fastest"], left=table["shear_min_at_fastest"] + fill,
+            color="lightsteelblue", label="more, at the median part's rate")
     ax.scatter(table["floor_stock_loop_min"], y, marker="D", s=60, color="black", zorder=3,
-               label="LIGGGHTS' own dry loop, the same steps (stock binary)")
+               label="LIGGGHTS' own loop with the model, the same steps (stock binary)")
     ax.scatter(table["floor_our_build_loop_min"], y, marker="D", s=60, color="white", edgecolor="black", zorder=3,
                label="the same loop, this package's build")
     for x, style in ((GOAL_MIN, ":"), (LIMIT_MIN, "--")):
@@ -143,14 +145,13 @@ def main(argv=None):
     p.add_argument("--out", default=os.path.join(ROOT, "bench", "results"))
     args = p.parse_args(argv)
     started = time.time()
-    floor = floor_rate(args.shear_speed, args.nprocs)
     rows = []
     for runs in args.runs:
         for info in sorted(glob.glob(os.path.join(runs, "paper", "*", "run_info.json"))):
             out = os.path.dirname(info)
             if os.path.isdir(out + "_work") and fill_and_parts(run_logs(out + "_work"))[2]:
                 label = os.path.relpath(out, os.path.dirname(os.path.abspath(runs)))
-                rows.append(run_row(out, out + "_work", floor, label))
+                rows.append(run_row(out, out + "_work", args.shear_speed, args.nprocs, label))
     if not rows:
         raise SystemExit("paper_cost: no paper-scene run in {}".format(", ".join(args.runs)))
     for log in args.fill_log:

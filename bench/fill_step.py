@@ -26,7 +26,6 @@ import benchmeta  # noqa: E402
 import splitbottom_runs  # noqa: E402
 
 SETTLED = re.compile(r"^in\.splitbottom: settled at t = ([\d.e+-]+) s", re.M)
-DT = re.compile(r"^timestep ([\d.e+-]+)\s*$", re.M)
 
 
 def packing_facts(grains, r_max, R_i, R_o):
@@ -56,7 +55,7 @@ def fill_log(runs, scene, seed):
             continue
         fill = text[text.index("in.splitbottom: filling"):settled.start()]
         seconds = sum(t for t, _, _ in splitbottom_runs.loops(fill))
-        steps = DT.findall(text[:settled.start()])
+        steps = splitbottom_runs.TIMESTEP.findall(text[:settled.start()])
         return {"settled_at_s": float(settled.group(1)), "fill_dt_s": float(steps[-1]) if steps else np.nan,
                 "fill_loop_s": seconds, "fill_steps": sum(n for _, n, _ in splitbottom_runs.loops(fill))}
     return {}

@@ -22,7 +22,6 @@ import argparse
 import glob
 import json
 import os
-import re
 import sys
 import time
 
@@ -69,7 +68,7 @@ def fill_of_log(path):
     text = open(path, errors="replace").read()
     fill_s, fill_steps, _ = fill_and_parts([path])
     start = text.find("in.splitbottom: filling")
-    steps = re.findall(r"^timestep ([\d.e+-]+)\s*$", text[:start], re.M)
+    steps = splitbottom_runs.TIMESTEP.findall(text[:start])
     return fill_s / 60, fill_steps, float(steps[-1])
 
 
@@ -96,7 +95,7 @@ def run_row(out, work, shear_speed_csv, nprocs, label):
     return {"run": label, "model": info["model"],
             "dt_us": 1e6 * info["dt"], "t_c_over_dt": round(splitbottom_runs.contact_time(
                 info["density"], info["r_min"], info["kn"], info["gamma_n"]) / info["dt"], 2),
-            "grains": grains, "shear_steps_planned": steps_total, "steps_done": done, "parts": len(parts),
+            "grains": grains, "shear_s": info["t_shear"], "shear_steps_planned": steps_total, "steps_done": done, "parts": len(parts),
             "part_rate_min": min(rates) if rates else np.nan, "part_rate_median": rate, "part_rate_max": fastest,
             "shear_min_at_median": steps_total * grains / rate / 60,
             "shear_min_at_fastest": steps_total * grains / fastest / 60,
@@ -126,7 +125,8 @@ def figure(table, path):
     ax.text(LIMIT_MIN, len(table) - 0.25, " at most 45", color="red", va="bottom", ha="left")
     ax.set_yticks(y)
     ax.set_yticklabels(labels)
-    ax.set_xlabel("minutes on 2 ranks (paper scene: 37,355 grains, 9 s of shear)")
+    ax.set_xlabel("minutes on 2 ranks (paper scene: {:,.0f} grains, {:g} s of shear)".format(
+        table["grains"].max(), table["shear_s"].max()))
     ax.set_title("The paper scene end to end, against LIGGGHTS' own pair loop")
     ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.18), ncol=2, fontsize=8)
     ax.set_ylim(-0.6, len(table) + 0.1)

@@ -14,6 +14,7 @@ import run_cases  # noqa: E402
 INPUTS = os.path.join(ROOT, "inputs")
 DECK = os.path.join(INPUTS, "in.splitbottom")
 LOOP = re.compile(r"Loop time of ([\d.e+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
+TIMESTEP = re.compile(r"^timestep ([\d.e+-]+)\s*$", re.M)  # the deck's `timestep` commands, echoed
 
 
 def contact_time(density, r_min, kn, gamma_n):

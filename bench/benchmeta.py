@@ -1,8 +1,11 @@
 """Records how a benchmark's results were obtained (date, command, machine), next to them:
-bench/results/<name>.meta.json, read by make_performance_doc.py."""
+bench/results/<name>.meta.json, read by make_performance_doc.py; and stops a long run that
+shares the cores while a benchmark measures (`paused`)."""
+import contextlib
 import json
 import os
 import platform
+import signal
 import subprocess
 import sys
 import time
@@ -33,3 +36,28 @@ def write_meta(out_dir, name, started):
     with open(os.path.join(out_dir, name + ".meta.json"), "w") as f:
         json.dump(meta, f, indent=1)
     return meta
+
+
+def pids_matching(pattern):
+    """The processes whose command line matches `pattern` (pgrep -f), this one excepted."""
+    if not pattern:
+        return []
+    out = subprocess.run(["pgrep", "-f", pattern], stdout=subprocess.PIPE, text=True).stdout.split()
+    return [int(p) for p in out if int(p) != os.getpid()]
+
+
+@contextlib.contextmanager
+def paused(pattern):
+    """Stops (SIGSTOP) the processes matching `pattern` for the block and lets them go on
+    (SIGCONT) after it, also on error; nothing when `pattern` is empty."""
+    stopped = pids_matching(pattern)
+    try:
+        for pid in stopped:
+            os.kill(pid, signal.SIGSTOP)
+        yield stopped
+    finally:
+        for pid in stopped:
+            try:
+                os.kill(pid, signal.SIGCONT)
+            except ProcessLookupError:
+                pass

@@ -17,7 +17,6 @@ Writes bench/results/core_memory.csv and core_memory.meta.json.
 """
 import argparse
 import os
-import signal
 import statistics
 import subprocess
 import sys
@@ -92,21 +91,11 @@ def measure(exe, kind, kib, loads, cores, repeats):
     return {c: statistics.median(t) for c, t in times.items()}
 
 
-def pids_matching(pattern):
-    if not pattern:
-        return []
-    out = subprocess.run(["pgrep", "-f", pattern], stdout=subprocess.PIPE, text=True).stdout.split()
-    return [int(p) for p in out if int(p) != os.getpid()]
-
-
 def one_round(exe, args, cores, round_no, minute):
     """Every kernel on each core alone, then on all cores at once; the paused processes (if any)
     are stopped for this round only."""
-    paused = pids_matching(args.pause)
     rows = []
-    try:
-        for p in paused:
-            os.kill(p, signal.SIGSTOP)
+    with benchmeta.paused(args.pause):
         cases = [("flops", 0)] + [("latency", int(kib)) for kib in args.sizes.split(",")]
         for kind, kib in cases:
             for together in (False, True):
@@ -123,12 +112,6 @@ def one_round(exe, args, cores, round_no, minute):
                 row["slowest_core"] = max(per_core, key=per_core.get)
                 rows.append(row)
                 print(", ".join("{}={}".format(k, v) for k, v in row.items()), flush=True)
-    finally:
-        for p in paused:
-            try:
-                os.kill(p, signal.SIGCONT)
-            except ProcessLookupError:
-                pass
     return rows
 
 

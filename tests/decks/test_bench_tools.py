@@ -5,6 +5,7 @@ import json
 import os
 import struct
 import sys
+import time
 
 import numpy as np
 import pandas as pd
@@ -200,3 +201,66 @@ def test_paper_cost_takes_the_filling_of_a_log_made_apart(tmp_path):
     table = pd.read_csv(tmp_path / "paper_cost.csv").set_index("model")
     assert table.loc["dry", "fill_min"] == pytest.approx(2.0) and table.loc["dry", "fill_from"] == str(fill)
     assert np.isnan(table.loc["willett_42nl", "fill_min"])
+
+
+def test_rank_scaling_ratios_per_round():
+    """bench/rank_scaling.py: the speed-up is the 2-rank rate over the 1-rank rate of the same case
+    and round; a model's cost over dry is dry's rate over the model's on the same ranks."""
+    import rank_scaling
+    frame = pd.DataFrame([(0, "dry", 1, 3e6), (0, "dry", 2, 5.4e6), (0, "willett_42nl", 1, 2.5e6),
+                          (0, "willett_42nl", 2, 4e6), (1, "dry", 1, 2.9e6), (1, "dry", 2, 5e6)],
+                         columns=["round", "case", "nprocs", "grain_steps_per_s"])
+    table = rank_scaling.ratios(frame).set_index(["round", "case"])
+    assert table.loc[(0, "dry"), "speed_up_1_to_2"] == pytest.approx(1.8)
+    assert table.loc[(0, "willett_42nl"), "speed_up_1_to_2"] == pytest.approx(1.6)
+    assert table.loc[(0, "willett_42nl"), "cost_over_dry_1_rank"] == pytest.approx(1.2)
+    assert table.loc[(0, "willett_42nl"), "cost_over_dry_2_rank"] == pytest.approx(1.35)
+    assert table.loc[(1, "dry"), "cost_over_dry_2_rank"] == pytest.approx(1.0)
+    assert len(table) == 3
+
+
+def test_paused_stops_a_process_for_the_block_only():
+    """benchmeta.paused: the matching process is stopped (state T) inside the block and runs again
+    after it, also when the block raises."""
+    import subprocess
+    import benchmeta
+    marker = "sleep 31.4159"
+    proc = subprocess.Popen(marker.split())
+    try:
+        def state(wanted):
+            """The process's state once it is one of `wanted` (signals take a moment), or the last."""
+            for _ in range(100):
+                now = open("/proc/{}/stat".format(proc.pid)).read().split(")")[1].split()[0]
+                if now in wanted:
+                    break
+                time.sleep(0.01)
+            return now
+        with pytest.raises(ValueError):
+            with benchmeta.paused(marker) as stopped:
+                assert stopped == [proc.pid]
+                assert state("T") == "T"
+                raise ValueError
+        assert state("RS") in "RS"
+        with benchmeta.paused(None) as stopped:
+            assert stopped == []
+    finally:
+        proc.kill()
+        proc.wait()
+
+
+def test_listed_pairs_of_a_row_of_grains():
+    """bench/listed_pairs.py on grains of 1 mm in a row, gaps -0.01, 0.3 and 0.7 mm (rupture
+    distance 0.422 mm at 42 nl and 20 degrees, skin 0.2 mm, factor 1.3: listed out to 0.8 mm), and
+    two glued grains that touch (excluded, as the deck's neigh_modify does)."""
+    import listed_pairs
+    from postproc import cohesion_laws
+    assert cohesion_laws.willett_rupture_distance(1e-3, 42e-12, 20) == pytest.approx(0.4224e-3, rel=1e-3)
+    xs = [0.0, 1.99e-3, 4.29e-3, 6.99e-3]
+    x = np.array([[v, 0.0, 0.0] for v in xs] + [[0.0, 0.05, 0.0], [1.99e-3, 0.05, 0.0]])
+    types = np.array([1, 1, 1, 1, 2, 2])
+    counts = listed_pairs.pair_counts(x, np.full(6, 1e-3), types, 0.2e-3, 1.3, 42e-12, 20)
+    assert counts == {"grains": 6, "touching": 1, "within_rupture_distance": 2, "listed_dry": 1,
+                      "listed_willett_factor": 3, "listed_own_cutoff": 2}
+    text = ("neighbor 0.00022004999999999998194 bin\ncohesion willett/capillary (pair style): contact distance "
+            "factor 1.30117 for rupture distance 0.000426491 m between grains of types 1 and 1\n")
+    assert listed_pairs.log_settings(text) == pytest.approx((0.00022005, 1.30117, 0.000426491))

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""Study 15b: how many pairs a Willett run lists, against what its bridges need. From a particle
-dump of a run (its grains, no seam images): the pairs LIGGGHTS' neighbour list holds dry (centre
+"""Study 15b: how many pairs a Willett run lists, against what its bridges need. From the last
+particle dump of each run (its grains, no seam images): the pairs LIGGGHTS' neighbour list holds dry (centre
 distance below the radius sum plus the skin), with the Willett style's contact distance factor
 (the radius sum times the factor, plus the skin: one factor for every pair, set by the smallest,
 neigh_gran.cpp), and with a cutoff of each pair's own (the radius sum plus that pair's rupture
@@ -8,13 +8,15 @@ distance, postproc.cohesion_laws, plus the skin: what LIGGGHTS' list builder doe
 beside them the pairs that touch and those within their rupture distance. Pairs of two glued grains are left out, as the deck does
 (`neigh_modify exclude type 2 2`).
 
-    /usr/bin/python3 bench/listed_pairs.py DUMP --log LOG [--name NAME]
+    /usr/bin/python3 bench/listed_pairs.py RUN [RUN ...] [--name NAME]
 
-LOG is the run's log.liggghts: the skin (`neighbor`) and the contact distance factor that the
-Willett style prints are read from it; V_b and theta from the run_info.json beside DUMP.
-Writes bench/results/NAME.csv (default listed_pairs) and NAME.meta.json.
+RUN is a run directory of bench/paper.py (--runs DIR/<scene>/<case>_s<seed>): its run_info.json
+gives V_b and theta, and the log of its last attempt (RUN_work/log.liggghts) the skin (`neighbor`)
+and the contact distance factor that the Willett style prints.
+Writes bench/results/NAME.csv (default listed_pairs, one row per run) and NAME.meta.json.
 """
 import argparse
+import glob
 import json
 import os
 import re
@@ -73,27 +75,37 @@ def pair_counts(x, r, types, skin, factor, vb, theta_deg):
             "listed_own_cutoff": int((gap < s_crit + skin).sum())}
 
 
+def last_dump(run):
+    dumps = glob.glob(os.path.join(run, "particles.*.dump"))
+    if not dumps:
+        raise SystemExit("listed_pairs: no particles.*.dump in {}".format(run))
+    return max(dumps, key=lambda path: int(path.rsplit(".", 2)[1]))
+
+
+def run_row(run):
+    skin, factor, s_crit = log_settings(open(os.path.join(run + "_work", "log.liggghts"), errors="replace").read())
+    params = json.load(open(os.path.join(run, "run_info.json")))["model_params"]
+    dump = last_dump(run)
+    row = {"run": os.path.basename(run), "dump": os.path.basename(dump), "V_b_nl": 1e12 * params["V_b"],
+           "skin_mm": 1e3 * skin, "contact_distance_factor": factor, "factor_set_for_rupture_distance_mm": 1e3 * s_crit}
+    row.update(pair_counts(*read_dump(dump), skin, factor, params["V_b"], params["theta_deg"]))
+    for key in ("listed_willett_factor", "listed_own_cutoff", "within_rupture_distance"):
+        row[key + "_over_dry"] = row[key] / row["listed_dry"] if row["listed_dry"] else float("nan")
+    return row
+
+
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    p.add_argument("dump")
-    p.add_argument("--log", required=True)
+    p.add_argument("runs", nargs="+", metavar="RUN")
     p.add_argument("--name", default="listed_pairs")
     p.add_argument("--out", default=os.path.join(ROOT, "bench", "results"))
     args = p.parse_args(argv)
     started = time.time()
-    skin, factor, s_crit = log_settings(open(args.log, errors="replace").read())
-    params = json.load(open(os.path.join(os.path.dirname(os.path.abspath(args.dump)), "run_info.json")))["model_params"]
-    row = {"dump": os.path.basename(args.dump), "V_b_nl": 1e12 * params["V_b"], "skin_mm": 1e3 * skin,
-           "contact_distance_factor": factor, "factor_set_for_rupture_distance_mm": 1e3 * s_crit}
-    row.update(pair_counts(*read_dump(args.dump), skin, factor, params["V_b"], params["theta_deg"]))
-    for key in ("listed_willett_factor", "listed_own_cutoff", "within_rupture_distance"):
-        row[key + "_over_dry"] = row[key] / row["listed_dry"]
+    table = pd.DataFrame([run_row(os.path.normpath(run)) for run in args.runs])
     os.makedirs(args.out, exist_ok=True)
-    pd.DataFrame([row]).to_csv(os.path.join(args.out, args.name + ".csv"), index=False, float_format="%.4g")
+    table.to_csv(os.path.join(args.out, args.name + ".csv"), index=False, float_format="%.4g")
     benchmeta.write_meta(args.out, args.name, started)
-    for key, value in row.items():
-        print("{}: {}".format(key, value))
-
+    print(table.T.to_string())
 
 if __name__ == "__main__":
     main()

@@ -68,8 +68,8 @@ STUDIES = [
      "paper_cost.png"),
     ("rank_scaling", "15. 1 -> 2 ranks and model against dry in steady shear (paper scene, from restart files)",
      "rank_scaling_ratios.csv", None, None),
-    ("listed_pairs_42nl", "15b. The pairs a Willett 42 nl run lists, against what its bridges need (paper scene)",
-     "listed_pairs_42nl.csv", None, None),
+    ("listed_pairs", "15b. The pairs a Willett run lists, against what its bridges need (paper scene)",
+     "listed_pairs.csv", None, None),
 ]
 
 

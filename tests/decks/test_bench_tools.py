@@ -264,3 +264,27 @@ def test_listed_pairs_of_a_row_of_grains():
     text = ("neighbor 0.00022004999999999998194 bin\ncohesion willett/capillary (pair style): contact distance "
             "factor 1.30117 for rupture distance 0.000426491 m between grains of types 1 and 1\n")
     assert listed_pairs.log_settings(text) == pytest.approx((0.00022005, 1.30117, 0.000426491))
+
+
+def test_listed_pairs_of_a_run_directory(tmp_path):
+    """bench/listed_pairs.py RUN: the last particle dump of the run (by step), V_b and theta from its
+    run_info.json, skin and factor from RUN_work/log.liggghts; one row per run."""
+    import listed_pairs
+    run = tmp_path / "paper" / "willett_42nl_s1"
+    (tmp_path / "paper" / "willett_42nl_s1_work").mkdir(parents=True)
+    run.mkdir()
+    (run / "run_info.json").write_text(json.dumps({"model_params": {"V_b": 42e-12, "gamma": 0.02, "theta_deg": 20}}))
+    (tmp_path / "paper" / "willett_42nl_s1_work" / "log.liggghts").write_text(
+        "neighbor 0.0002 bin\ncohesion willett/capillary (pair style): contact distance factor 1.3 for rupture "
+        "distance 0.0004 m between grains of types 1 and 1\n")
+    for step, gap in ((900, 0.3e-3), (10000, 0.7e-3)):  # the later dump is the one counted
+        atoms = "".join("{} 1 {} 0 0 0 0 0 0 0 0 0.001 1e-5\n".format(k + 1, x) for k, x in enumerate((-2e-3, 0.0, 2e-3 + gap)))
+        (run / "particles.{}.dump".format(step)).write_text(
+            "ITEM: TIMESTEP\n{}\nITEM: NUMBER OF ATOMS\n3\nITEM: BOX BOUNDS ff ff ff\n-1 1\n-1 1\n-1 1\n"
+            "ITEM: ATOMS id type x y z vx vy vz omegax omegay omegaz radius mass\n{}".format(step, atoms))
+    listed_pairs.main([str(run), "--name", "pairs", "--out", str(tmp_path)])
+    row = pd.read_csv(tmp_path / "pairs.csv").iloc[0]
+    assert row["dump"] == "particles.10000.dump" and row["V_b_nl"] == pytest.approx(42)
+    # the first two grains just touch (gap 0), the third is 0.7 mm off: listed by the factor only
+    assert (row["listed_willett_factor"], row["listed_own_cutoff"], row["listed_dry"]) == (2, 1, 1)
+    assert row["listed_willett_factor_over_dry"] == pytest.approx(2.0)

@@ -38,6 +38,7 @@ import benchmeta  # noqa: E402
 import splitbottom_runs  # noqa: E402
 
 GOAL_MIN, LIMIT_MIN = 30, 45  # issue 11: the paper scene, dry, end to end on 2 cores
+FLOOR_VB = 42e-12  # the bridge volume of study 8c's Willett loop (models/willett.in's default)
 
 
 def run_logs(work):
@@ -92,6 +93,8 @@ def run_row(out, work, shear_speed_csv, nprocs, label):
     rate = float(np.median(rates)) if rates else np.nan
     fastest = max(rates) if rates else np.nan
     stock, ours = floor_rate(shear_speed_csv, nprocs, info["model"])
+    if info.get("model_params", {}).get("V_b", FLOOR_VB) != FLOOR_VB:
+        stock = ours = np.nan  # study 8c measured the loop with 42 nl bridges only
     return {"run": label, "model": info["model"],
             "dt_us": 1e6 * info["dt"], "t_c_over_dt": round(splitbottom_runs.contact_time(
                 info["density"], info["r_min"], info["kn"], info["gamma_n"]) / info["dt"], 2),
@@ -107,8 +110,8 @@ def run_row(out, work, shear_speed_csv, nprocs, label):
 
 def figure(table, path):
     fig, ax = plt.subplots(figsize=(9, 2.2 + 1.1 * len(table)))
-    labels = ["{}\nt_c/{:.0f}\n{}".format(r["model"], r["t_c_over_dt"], r["run"].split("/")[0])
-              for _, r in table.iterrows()]
+    labels = ["{}\nt_c/{:.0f}\n{}".format(os.path.basename(r["run"]).rsplit("_s", 1)[0], r["t_c_over_dt"],
+                                         r["run"].split("/")[0]) for _, r in table.iterrows()]
     y = np.arange(len(table))
     fill = table["fill_min"].fillna(0)
     ax.barh(y, table["shear_min_at_fastest"], color="tab:blue", label="shear stage at its fastest part's rate")

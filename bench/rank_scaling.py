@@ -91,5 +91,6 @@ def main(argv=None):
     print(table.to_string(index=False))
     print(table.groupby("case").median(numeric_only=True).drop(columns="round").to_string())
 
+
 if __name__ == "__main__":
     main()

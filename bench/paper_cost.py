@@ -84,11 +84,14 @@ def floor_rate(shear_speed_csv, nprocs, model):
 
 
 def run_row(out, work, shear_speed_csv, nprocs, label):
-    info = json.load(open(os.path.join(out, "run_info.json")))
+    """The run's costs, or None when its logs hold no shear part yet."""
     fill_s, fill_steps, parts = fill_and_parts(run_logs(work))
+    if not parts:
+        return None
+    info = json.load(open(os.path.join(out, "run_info.json")))
     rates = [n * g / s for s, n, g in parts if s > 0]
     steps_total = round(info["t_shear"] / info["dt"])
-    grains = parts[-1][2] if parts else np.nan
+    grains = parts[-1][2]
     done = sum(n for _, n, _ in parts)
     rate = float(np.median(rates)) if rates else np.nan
     fastest = max(rates) if rates else np.nan
@@ -152,9 +155,10 @@ def main(argv=None):
     for runs in args.runs:
         for info in sorted(glob.glob(os.path.join(runs, "paper", "*", "run_info.json"))):
             out = os.path.dirname(info)
-            if os.path.isdir(out + "_work") and fill_and_parts(run_logs(out + "_work"))[2]:
+            if os.path.isdir(out + "_work"):
                 label = os.path.relpath(out, os.path.dirname(os.path.abspath(runs)))
-                rows.append(run_row(out, out + "_work", args.shear_speed, args.nprocs, label))
+                row = run_row(out, out + "_work", args.shear_speed, args.nprocs, label)
+                rows += [row] if row else []
     if not rows:
         raise SystemExit("paper_cost: no paper-scene run in {}".format(", ".join(args.runs)))
     for log in args.fill_log:

@@ -40,6 +40,8 @@ add_executable(liggghts
     src-plugin/run_time_styles.cpp
     src-plugin/liquid/compute_liquid_migration.cpp
     src-plugin/liquid/fix_liquid_migration.cpp
+    src-plugin/neighlist/fix_neighlist_bonded.cpp
+    src-plugin/pair_history_names.cpp
     src-plugin/register_generic.cpp
     src-plugin/register_models.cpp
     src-plugin/register_variants.cpp

@@ -70,6 +70,12 @@ STUDIES = [
      "rank_scaling_ratios.csv", None, None),
     ("listed_pairs", "15b. The pairs a Willett run lists, against what its bridges need (paper scene)",
      "listed_pairs.csv", None, None),
+    ("neighlist_cost", "16. fix neighlist/bonded: the Willett list cut to what its bridges need (paper scene, "
+     "45 degree sector, from the settled packing)", "neighlist_cost_ratios.csv", None, None),
+    ("neighlist_cost_demo", "16b. The same on the demo quarter in steady shear (from restart files)",
+     "neighlist_cost_demo_ratios.csv", None, None),
+    ("same_physics_sector45", "17. The paper cell in a 45 degree sector against the quarter (dry, one seed each)",
+     "same_physics_sector45.csv", None, None),
 ]
 
 

@@ -15,6 +15,10 @@ nothing but the pair style and the integration).
 
     /usr/bin/python3 bench/paper_cost.py --runs /var/tmp/wetgran/paper /var/tmp/wetgran/paper25 \
         --fill-log /var/tmp/wetgran/paperfill25/log.liggghts
+    /usr/bin/python3 bench/paper_cost.py --runs /var/tmp/wetgran/paper45 --add   # more runs, the rows kept
+
+wall_min is what bench/paper.py timed of a finished run's LIGGGHTS (the sum over its attempts):
+filling and shear as they ran, on a quiet machine or not.
 
 Writes bench/results/paper_cost.csv, paper_cost.png and paper_cost.meta.json.
 """
@@ -89,6 +93,8 @@ def run_row(out, work, shear_speed_csv, nprocs, label):
     if not parts:
         return None
     info = json.load(open(os.path.join(out, "run_info.json")))
+    attempts = os.path.join(work, "attempts.json")
+    walls = [a.get("wall_s") for a in json.load(open(attempts))] if os.path.exists(attempts) else [None]
     rates = [n * g / s for s, n, g in parts if s > 0]
     steps_total = round(info["t_shear"] / info["dt"])
     grains = parts[-1][2]
@@ -101,14 +107,16 @@ def run_row(out, work, shear_speed_csv, nprocs, label):
     return {"run": label, "model": info["model"],
             "dt_us": 1e6 * info["dt"], "t_c_over_dt": round(splitbottom_runs.contact_time(
                 info["density"], info["r_min"], info["kn"], info["gamma_n"]) / info["dt"], 2),
-            "grains": grains, "shear_s": info["t_shear"], "shear_steps_planned": steps_total, "steps_done": done, "parts": len(parts),
+            "sector_deg": info.get("periodic_sector_deg", np.nan), "grains": grains, "shear_s": info["t_shear"], "shear_steps_planned": steps_total, "steps_done": done, "parts": len(parts),
             "part_rate_min": min(rates) if rates else np.nan, "part_rate_median": rate, "part_rate_max": fastest,
             "shear_min_at_median": steps_total * grains / rate / 60,
             "shear_min_at_fastest": steps_total * grains / fastest / 60,
             "fill_min": fill_s / 60 if fill_steps else np.nan, "fill_steps": fill_steps or np.nan,
             "fill_from": "this run" if fill_steps else "",
             "floor_stock_loop_min": steps_total * grains / stock / 60,
-            "floor_our_build_loop_min": steps_total * grains / ours / 60}
+            "floor_our_build_loop_min": steps_total * grains / ours / 60,
+            # what bench/paper.py timed of LIGGGHTS (all attempts), once the shear stage is done
+            "wall_min": sum(walls) / 60 if None not in walls and done >= 0.99 * steps_total else np.nan}
 
 
 def figure(table, path):
@@ -149,6 +157,8 @@ def main(argv=None):
     p.add_argument("--nprocs", type=int, default=2)
     p.add_argument("--shear-speed", default=os.path.join(ROOT, "bench", "results", "shear_speed_paper.csv"))
     p.add_argument("--out", default=os.path.join(ROOT, "bench", "results"))
+    p.add_argument("--add", action="store_true",
+                   help="keep the rows of OUT/paper_cost.csv of other runs (whose logs may be gone)")
     args = p.parse_args(argv)
     started = time.time()
     rows = []
@@ -168,8 +178,12 @@ def main(argv=None):
                 row.update(fill_min=minutes, fill_steps=steps, fill_from=log)
     table = pd.DataFrame(rows)
     table["end_to_end_min_at_fastest"] = table["shear_min_at_fastest"] + table["fill_min"]
+    csv = os.path.join(args.out, "paper_cost.csv")
+    if args.add and os.path.exists(csv):
+        kept = pd.read_csv(csv)
+        table = pd.concat([kept[~kept["run"].isin(table["run"])], table], ignore_index=True)
     os.makedirs(args.out, exist_ok=True)
-    table.to_csv(os.path.join(args.out, "paper_cost.csv"), index=False, float_format="%.4g")
+    table.to_csv(csv, index=False, float_format="%.4g")
     figure(table, os.path.join(args.out, "paper_cost.png"))
     benchmeta.write_meta(args.out, "paper_cost", started)
     with pd.option_context("display.width", 250, "display.max_columns", 30):

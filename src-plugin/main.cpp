@@ -19,6 +19,7 @@
 #include "sector/install_sector.h"
 #include "liquid/compute_liquid_migration.h"
 #include "liquid/fix_liquid_migration.h"
+#include "neighlist/fix_neighlist_bonded.h"
 
 int main(int argc, char **argv)
 {
@@ -42,6 +43,7 @@ int main(int argc, char **argv)
     Wetgran::installSector(lammps);
     Wetgran::installLiquidMigration(lammps);
     Wetgran::installComputeLiquidMigration(lammps);
+    Wetgran::installNeighlistBonded(lammps);
     lammps->input->file();
     delete lammps;
     MPI_Finalize();

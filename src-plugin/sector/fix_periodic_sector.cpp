@@ -20,6 +20,7 @@
 #include "modify.h"
 #include "neighbor.h"
 #include "pair_gran.h"
+#include "pair_history_names.h"
 #include "sector/axial_balance.h"
 #include "sector/comm_sector.h"
 #include "sector/domain_sector.h"
@@ -31,13 +32,13 @@
 
 using namespace LAMMPS_NS;
 
-// Non-public members read here (sector/library_access.h): the names of the pair history values
-// (to tell vectors from scalars), and fix move's style, axis and reference positions (grains
-// that fix move rotates must keep rotating after they were mapped across the seam).
+// Non-public members read here (sector/library_access.h): fix move's style, axis and reference
+// positions (grains that fix move rotates must keep rotating after they were mapped across the
+// seam). The names of the pair history values (to tell vectors from scalars) come from
+// pair_history_names.h.
 namespace Wetgran {
 namespace LibraryAccess {
 typedef double Vector3[3];
-WETGRAN_MEMBER_TAG(ContactHistoryIds, FixContactHistory, char **, history_id_)
 WETGRAN_MEMBER_TAG(MoveStyle, FixMove, int, mstyle)
 WETGRAN_MEMBER_TAG(MovePoint, FixMove, Vector3, point)
 WETGRAN_MEMBER_TAG(MoveAxis, FixMove, Vector3, runit)
@@ -310,8 +311,7 @@ void FixPeriodicSector::collectHistoryLayouts()
     std::vector<std::string> pairNames;
     if (pair && pair->get_fix_history()) {
         pairHistory_ = pair->get_fix_history();
-        char **names = pairHistory_->*member(Access::ContactHistoryIds());
-        for (int k = 0; k < pairHistory_->get_dnum(); ++k) pairNames.push_back(names[k] ? names[k] : "");
+        pairNames = Wetgran::pairHistoryNames(pairHistory_);
         pairVectorOffsets_ = Wetgran::vectorOffsets(pairNames);
     }
 

@@ -1,0 +1,104 @@
+"""fix neighlist/bonded (doc/fix_neighlist_bonded.md): cutting the pair list to the pairs that
+can interact before the next rebuild leaves the trajectory unchanged to the last bit, keeps
+exactly the pairs within the dry reach plus those with a contact history, and refuses the
+models it cannot serve."""
+import os
+
+import numpy as np
+import pytest
+from scipy.spatial import cKDTree
+
+import run_cases
+
+DECK = os.path.join(run_cases.HERE, "in.neighlist_bonded")
+
+
+def _run(liggghts, workdir, nprocs=1, **variables):
+    variables = dict({"out": os.path.join(str(workdir), "final.txt")}, **variables)
+    proc = run_cases.run_deck(liggghts, DECK, variables, str(workdir), nprocs=nprocs)
+    return proc.stdout, variables["out"]
+
+
+def _thermo_pairs(out):
+    """(listed, kept) of the last rebuild, from the deck's print file, every 1000 steps."""
+    rows = np.loadtxt(out + ".thermo", ndmin=2)
+    return rows[:, 0], rows[:, 1]
+
+
+@pytest.mark.parametrize("cohesion", ["willett/capillary", "linear/irreversible"])
+def test_same_trajectory_to_the_bit(liggghts, tmp_path, cohesion):
+    _, plain = _run(liggghts, tmp_path / "plain", trim=0, cohesion=cohesion)
+    _, trimmed = _run(liggghts, tmp_path / "trimmed", trim=1, cohesion=cohesion)
+    with open(plain) as a, open(trimmed) as b:
+        assert a.read() == b.read()
+    listed, kept = _thermo_pairs(trimmed)
+    assert listed[-1] > 0 and np.all(kept <= listed)
+    if cohesion == "willett/capillary":  # bridges reach 40% of a small radius: much to cut
+        assert kept[-1] < 0.85 * listed[-1], (listed, kept)
+
+
+def test_same_trajectory_on_two_ranks(liggghts, tmp_path):
+    _, plain = _run(liggghts, tmp_path / "plain", nprocs=2, trim=0, steps=15000)
+    _, trimmed = _run(liggghts, tmp_path / "trimmed", nprocs=2, trim=1, steps=15000)
+    with open(plain) as a, open(trimmed) as b:
+        assert a.read() == b.read()
+
+
+def _last_snapshot(path):
+    lines = open(path).read().splitlines()
+    start = max(k for k, line in enumerate(lines) if line.startswith("ITEM: ATOMS")) + 1
+    return np.array([[float(v) for v in line.split()] for line in lines[start:]])
+
+
+def _last_local(path):
+    lines = open(path).read().splitlines()
+    start = max(k for k, line in enumerate(lines) if line.startswith("ITEM: ENTRIES")) + 1
+    return np.array([[float(v) for v in line.split()] for line in lines[start:]], ndmin=2)
+
+
+def test_keeps_dry_reach_and_pairs_with_history(liggghts, tmp_path):
+    """With a rebuild every step the list is that of the last step's positions: the fix must
+    keep the pairs within r_i + r_j + skin and the bridges on the gap (pairs with a force in
+    compute pair/gran/local), and nothing else."""
+    r = 0.0005
+    skin_frac = 0.05  # a thin skin: many bridges reach beyond it
+    out, path = _run(liggghts, tmp_path, trim=1, every=1, check="no", skin_frac=skin_frac, steps=12000)
+    grains = _last_snapshot(path)
+    ids, xyz, radius = grains[:, 0].astype(int), grains[:, 1:4], grains[:, 10]
+    skin = skin_frac * r
+    pairs = cKDTree(xyz).query_pairs(2 * radius.max() + skin, output_type="ndarray")
+    gap = np.linalg.norm(xyz[pairs[:, 0]] - xyz[pairs[:, 1]], axis=1) - radius[pairs].sum(axis=1)
+    dry = {tuple(sorted(p)) for p in ids[pairs[gap <= skin]]}
+    contacts = _last_local(path + ".contacts")
+    with_force = {tuple(sorted(p)) for p in contacts[:, 6:8].astype(int)}
+    expected = len(dry | with_force)
+    _, kept = _thermo_pairs(path)
+    # A bridge that broke in the last step still had its history at the rebuild (and a force in
+    # the step that breaks it, with the event correction): allow a handful.
+    assert abs(kept[-1] - expected) <= max(3, 0.002 * expected), (kept[-1], expected, len(dry))
+    assert len(with_force - dry) > 20  # bridges on the gap beyond the dry reach exist here
+
+
+@pytest.mark.parametrize("deck,message", [
+    ("cohesion sjkr", "cohesion model must be willett/capillary or linear/irreversible"),
+    ("group", "the group must be all"),
+    ("argument", "takes no arguments"),
+])
+def test_refuses(liggghts, tmp_path, deck, message):
+    text = open(DECK).read()
+    if deck == "cohesion sjkr":
+        variables = {"cohesion": "sjkr", "trim": 1}
+        text = text.replace("fix m_kc all", "fix m_ced all property/global cohesionEnergyDensity "
+                            "peratomtypepair 2 1e3 1e3 1e3 1e3\nfix m_kc all")
+    elif deck == "group":
+        variables = {"trim": 1}
+        text = text.replace('if "${trim} == 1"', 'group walls type 2\nif "${trim} == 1"')
+        text = text.replace("fix trim all neighlist/bonded", "fix trim walls neighlist/bonded")
+    else:
+        variables = {"trim": 1}
+        text = text.replace("fix trim all neighlist/bonded", "fix trim all neighlist/bonded 0.001")
+    altered = tmp_path / "in.altered"
+    altered.write_text(text)
+    variables.update(out=str(tmp_path / "final.txt"), steps=10)
+    proc = run_cases.run_deck(liggghts, str(altered), variables, str(tmp_path), check=False)
+    assert proc.returncode != 0 and "ERROR" in proc.stdout and message in proc.stdout, proc.stdout[-2000:]

@@ -76,6 +76,8 @@ STUDIES = [
      "neighlist_cost_demo_ratios.csv", None, None),
     ("same_physics_sector45", "17. The paper cell in a 45 degree sector against the quarter (dry, one seed each)",
      "same_physics_sector45.csv", None, None),
+    ("same_physics_sector45_vs_dt50", "17b. The 45 degree sector against the quarter at t_c/50 (dry, one seed each)",
+     "same_physics_sector45_vs_dt50.csv", None, None),
 ]
 
 

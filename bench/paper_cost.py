@@ -121,8 +121,9 @@ def run_row(out, work, shear_speed_csv, nprocs, label):
 
 def figure(table, path):
     fig, ax = plt.subplots(figsize=(9, 2.2 + 1.1 * len(table)))
-    labels = ["{}\nt_c/{:.0f}\n{}".format(os.path.basename(r["run"]).rsplit("_s", 1)[0], r["t_c_over_dt"],
-                                         r["run"].split("/")[0]) for _, r in table.iterrows()]
+    labels = ["{}\nt_c/{:.0f}, {:.0f} deg\n{:,} grains".format(os.path.basename(r["run"]).rsplit("_s", 1)[0],
+                                                           r["t_c_over_dt"], r["sector_deg"], int(r["grains"]))
+              for _, r in table.iterrows()]
     y = np.arange(len(table))
     fill = table["fill_min"].fillna(0)
     ax.barh(y, table["shear_min_at_fastest"], color="tab:blue", label="shear stage at its fastest part's rate")
@@ -133,14 +134,16 @@ def figure(table, path):
                label="LIGGGHTS' own loop with the model, the same steps (stock binary)")
     ax.scatter(table["floor_our_build_loop_min"], y, marker="D", s=60, color="white", edgecolor="black", zorder=3,
                label="the same loop, this package's build")
+    if "wall_min" in table:
+        ax.scatter(table["wall_min"], y, marker="x", s=80, color="red", zorder=3,
+                   label="as measured, end to end (machine shared or not)")
     for x, style in ((GOAL_MIN, ":"), (LIMIT_MIN, "--")):
         ax.axvline(x, color="red", linestyle=style)
     ax.text(GOAL_MIN, len(table) - 0.25, "aim 30 min ", color="red", va="bottom", ha="right")
     ax.text(LIMIT_MIN, len(table) - 0.25, " at most 45", color="red", va="bottom", ha="left")
     ax.set_yticks(y)
     ax.set_yticklabels(labels)
-    ax.set_xlabel("minutes on 2 ranks (paper scene: {:,.0f} grains, {:g} s of shear)".format(
-        table["grains"].max(), table["shear_s"].max()))
+    ax.set_xlabel("minutes on 2 ranks (paper scene, {:g} s of shear)".format(table["shear_s"].max()))
     ax.set_title("The paper scene end to end, against LIGGGHTS' own pair loop")
     ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.18), ncol=2, fontsize=8)
     ax.set_ylim(-0.6, len(table) + 0.1)

@@ -91,5 +91,20 @@ def test_committed_default_meshes_match_the_generator(tmp_path):
                 "--height", str(info["height"]), "--out", str(tmp_path / scene)]
         generate_meshes.main(args)
         for stl in ("inner_cylinder", "outer_cylinder", "bottom_inner", "bottom_outer"):
-            assert open(os.path.join(committed, stl + ".stl")).read() == \
-                open(str(tmp_path / scene / (stl + ".stl"))).read()
+            mine = _stl_tokens(os.path.join(committed, stl + ".stl"))
+            fresh = _stl_tokens(str(tmp_path / scene / (stl + ".stl")))
+            # The same facets in the same order; the numbers to round-off (the last digits of a
+            # sin/cos differ between libm builds: a normal's 0 came out 5e-15 on one VM).
+            assert [w for w in mine if isinstance(w, str)] == [w for w in fresh if isinstance(w, str)], stl
+            numbers = [np.array([w for w in t if not isinstance(w, str)]) for t in (mine, fresh)]
+            assert numbers[0].shape == numbers[1].shape and np.allclose(numbers[0], numbers[1], rtol=0, atol=1e-12), stl
+
+
+def _stl_tokens(path):
+    """An ASCII STL's words, numbers as floats."""
+    def token(word):
+        try:
+            return float(word)
+        except ValueError:
+            return word
+    return [token(w) for w in open(path).read().split()]

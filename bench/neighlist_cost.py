@@ -34,7 +34,6 @@ import balance_cost  # noqa: E402
 import benchmeta  # noqa: E402
 import paper  # noqa: E402
 import shear_speed  # noqa: E402
-import splitbottom_runs  # noqa: E402
 
 # LIGGGHTS' end-of-run statistics; the first is the timed part's (the output window follows).
 NEIGHBOURS = re.compile(r"^Total # of neighbors = (\d+)", re.M)
@@ -73,11 +72,9 @@ def timed_run(args, name, model, deck_vars, nprocs, restart):
                                   dict(model_vars, **args.deck_vars), nprocs)
     else:
         t_shear = args.steps * 6 / 5 * shear_speed.deck_dt()  # the timed part: up to the first output at 5/6
-        variables = dict(scene=args.scene, fill=0, packing=os.path.abspath(args.packing), out=os.path.join(work, "out"),
-                         model=model, t_shear=t_shear, t_avg=t_shear / 6, dt_out=t_shear / 6, **model_vars)
-        variables.update(args.deck_vars)
-        text, _ = splitbottom_runs.run(os.path.abspath(args.liggghts), work, variables, nprocs)
-        seconds, steps, grains = splitbottom_runs.shear_loops(text)[0]
+        (seconds, steps, grains), _ = shear_speed.deck(os.path.abspath(args.liggghts), os.path.abspath(args.packing),
+                                                       t_shear, nprocs, model, args.scene, work=work,
+                                                       **dict(model_vars, **args.deck_vars))
         row = dict(model=model, nprocs=nprocs, steps=steps, grains=grains, seconds=seconds,
                    grain_steps_per_s=grains * steps / seconds)
     log = open(os.path.join(work, "log.liggghts"), errors="replace").read()

@@ -75,12 +75,15 @@ def stock_loop(binary, packing, ztop, dt, steps, nprocs, model, scene):
     return splitbottom_runs.loops(proc.stdout)[-1], proc.stdout
 
 
-def deck(liggghts, packing, t_shear, nprocs, model, scene, **extra):
-    work = os.path.join(ROOT, "runs", "bench_shear_speed", "deck")
+def deck(liggghts, packing, t_shear, nprocs, model, scene, work=None, **extra):
+    """The deck's shear stage from the packing: ((seconds, steps, grains) of its part before the
+    first output, at 5/6 of t_shear; the output). `extra`: deck variables, after the model's."""
+    work = work or os.path.join(ROOT, "runs", "bench_shear_speed", "deck")
     variables = dict(scene=scene, fill=0, packing=packing, out=os.path.join(work, "out"), model=model, t_shear=t_shear,
-                     t_avg=t_shear / 6, dt_out=t_shear / 6, **extra)
+                     t_avg=t_shear / 6, dt_out=t_shear / 6)
     if model == "willett":
         variables.update(WILLETT)
+    variables.update(extra)
     text, _ = splitbottom_runs.run(liggghts, work, variables, nprocs)
     return splitbottom_runs.shear_loops(text)[0], text  # before any output
 

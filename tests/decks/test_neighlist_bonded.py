@@ -62,7 +62,7 @@ def test_keeps_dry_reach_and_pairs_with_history(liggghts, tmp_path):
     compute pair/gran/local), and nothing else."""
     r = 0.0005
     skin_frac = 0.05  # a thin skin: many bridges reach beyond it
-    out, path = _run(liggghts, tmp_path, trim=1, every=1, check="no", skin_frac=skin_frac, steps=12000)
+    _, path = _run(liggghts, tmp_path, trim=1, every=1, check="no", skin_frac=skin_frac, steps=12000)
     grains = _last_snapshot(path)
     ids, xyz, radius = grains[:, 0].astype(int), grains[:, 1:4], grains[:, 10]
     skin = skin_frac * r

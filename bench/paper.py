@@ -21,6 +21,7 @@ Progress: every 10 minutes a line on the run under way (filling, or the shear's 
 ETA), one line per run with its wall time and headline numbers, and the series' ETA.
 """
 import argparse
+import concurrent.futures
 import json
 import os
 import re
@@ -221,7 +222,7 @@ def run_one(args, case, seed):
                                                     float_format="%.6g")
     summary = {
         "case": case.name, "model": case.model, "variables": dict(case.variables, **args.deck_vars), "family": case.family,
-        "mapping": case.mapping, "scene": args.scene, "seed": seed, "nprocs": args.np,
+        "mapping": case.mapping, "scene": args.scene, "seed": seed, "nprocs": args.np, "parallel": args.parallel,
         "wall_s": wall, "attempts": len(attempts), "shear_loop_s": sum(t for t, _, _ in loops),
         "shear_steps": sum(n for _, n, _ in loops), "grains": loops[-1][2] if loops else None,
         "drive_ratio": float(probes[-1]) if probes else None,
@@ -248,6 +249,11 @@ def parse(argv=None):
     p.add_argument("--cases", default="all", help="comma-separated case names (see --list), or all")
     p.add_argument("--seeds", type=int, default=3, help="number of seeds (1-{})".format(len(SEEDS)))
     p.add_argument("--np", type=int, default=2, help="MPI ranks per run")
+    p.add_argument("--parallel", type=int, default=1,
+                   help="runs at once, each on --np ranks (default 1); the seeds are shared out, a seed's "
+                        "cases run one after the other (its first case fills its packing). On this 2-core "
+                        "machine two 1-rank runs at once do 1.15x the grain-steps of one 2-rank run "
+                        "(doc/performance.md 18), for series; a single run is quickest on 2 ranks")
     p.add_argument("--progress-every", type=float, default=600.0,
                    help="seconds between the progress lines of a run (default 600)")
     p.add_argument("--restart-every", type=int, default=None,
@@ -265,6 +271,8 @@ def parse(argv=None):
     args = p.parse_args(argv)
     if not 1 <= args.seeds <= len(SEEDS):
         p.error("--seeds must be in 1..{}".format(len(SEEDS)))
+    if args.parallel < 1:
+        p.error("--parallel must be 1 or more")
     names = [c.name for c in CASES] if args.cases == "all" else args.cases.split(",")
     unknown = [n for n in names if n not in BY_NAME]
     if unknown:
@@ -280,6 +288,21 @@ def parse(argv=None):
         args.restart_every = 100000 if args.scene == "paper" else 0
     args.liggghts, args.runs, args.results = (os.path.abspath(a) for a in (args.liggghts, args.runs, args.results))
     return args
+
+
+def run_group(args, runs, total):
+    """Runs (case, seed) pairs one after the other, a line each with its wall time, headline
+    numbers and the ETA of what is left of them."""
+    times = []
+    for k, (case, seed) in enumerate(runs):
+        summary = run_one(args, case, seed)
+        times.append(summary["wall_s"])
+        locus = summary["yield_locus"]
+        eta = np.mean(times) * (total - k - 1)
+        print("paper: [{}/{}] {} seed {}: {:.0f} s, mu_m = {}, c = {}, drive ratio {:.2f}; ETA {:.0f} min".format(
+            k + 1, total, case.name, seed, summary["wall_s"], report.with_error(locus["mu_m"], locus["mu_m_err"]),
+            report.with_error(locus["c"], locus["c_err"], "Pa"), summary["drive_ratio"] or float("nan"),
+            eta / 60), flush=True)
 
 
 def detach(argv, args):
@@ -305,19 +328,18 @@ def main(argv=None):
     if not args.report:
         todo = [(c, s) for s in SEEDS[:args.seeds] for c in args.case_list]
         pending = [(c, s) for c, s in todo if not is_done(args, c, s)]
-        print("paper: scene {}, {} runs, {} done, {} to run on {} ranks".format(
-            args.scene, len(todo), len(todo) - len(pending), len(pending), args.np), flush=True)
-        times = []
-        for k, (case, seed) in enumerate(pending):
-            summary = run_one(args, case, seed)
-            times.append(summary["wall_s"])
-            locus = summary["yield_locus"]
-            eta = np.mean(times) * (len(pending) - k - 1)
-            print("paper: [{}/{}] {} seed {}: {:.0f} s, mu_m = {}, c = {}, drive ratio {:.2f}; ETA {:.0f} min".format(
-                k + 1, len(pending), case.name, seed, summary["wall_s"],
-                report.with_error(locus["mu_m"], locus["mu_m_err"]),
-                report.with_error(locus["c"], locus["c_err"], "Pa"), summary["drive_ratio"] or float("nan"),
-                eta / 60), flush=True)
+        print("paper: scene {}, {} runs, {} done, {} to run on {} ranks{}".format(
+            args.scene, len(todo), len(todo) - len(pending), len(pending), args.np,
+            ", {} at once".format(args.parallel) if args.parallel > 1 else ""), flush=True)
+        by_seed = [[(c, s) for c, s in pending if s == seed] for seed in SEEDS]
+        groups = [g for g in by_seed if g]
+        if args.parallel == 1:
+            run_group(args, pending, len(pending))
+        elif groups:
+            # one worker process a group: a seed's cases in order, their numbering per group
+            with concurrent.futures.ProcessPoolExecutor(min(args.parallel, len(groups))) as pool:
+                for done in [pool.submit(run_group, args, g, len(g)) for g in groups]:
+                    done.result()
         for case, seed in todo:
             if (case, seed) not in pending:
                 print("paper: {} seed {}: done before, skipped".format(case.name, seed))

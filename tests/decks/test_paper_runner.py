@@ -105,3 +105,18 @@ def test_deck_variables_for_a_candidate_series():
     assert paper.parse(["--scene", "tiny"]).deck_vars == {}
     with pytest.raises(SystemExit):
         paper.parse(["--var", "dt_frac"])
+
+
+def test_parallel_runs_share_out_the_seeds(liggghts, tmp_path):
+    out = runner(liggghts, tmp_path, "dry", "--seeds", "2", "--parallel", "2")
+    assert "2 runs, 0 done, 2 to run on 1 ranks, 2 at once" in out and out.count("[1/1] dry seed") == 2
+    table = pd.read_csv(tmp_path / "results" / "tiny" / "series.csv")
+    assert list(table["case"]) == ["dry"] and (table["seeds"] == 2).all()
+    spans = []
+    for seed in (15485863, 179424673):
+        summary = json.load(open(tmp_path / "results" / "tiny" / "runs" / "dry_s{}".format(seed) / "summary.json"))
+        assert summary["parallel"] == 2
+        start = json.load(open(tmp_path / "runs" / "tiny" / "dry_s{}_work".format(seed) / "attempts.json"))[0]["start"]
+        spans.append((start, start + summary["wall_s"]))
+    (a0, a1), (b0, b1) = spans
+    assert a0 < b1 and b0 < a1, "the two runs did not overlap in time: {}".format(spans)

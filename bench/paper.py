@@ -252,7 +252,7 @@ def parse(argv=None):
     p.add_argument("--parallel", type=int, default=1,
                    help="runs at once, each on --np ranks (default 1); the seeds are shared out, a seed's "
                         "cases run one after the other (its first case fills its packing). On this 2-core "
-                        "machine two 1-rank runs at once do 1.15x the grain-steps of one 2-rank run "
+                        "machine two 1-rank runs at once did 1.09x (1.02-1.14) the grain-steps of one 2-rank run "
                         "(doc/performance.md 18), for series; a single run is quickest on 2 ranks")
     p.add_argument("--progress-every", type=float, default=600.0,
                    help="seconds between the progress lines of a run (default 600)")

@@ -288,3 +288,41 @@ def test_listed_pairs_of_a_run_directory(tmp_path):
     # the first two grains just touch (gap 0), the third is 0.7 mm off: listed by the factor only
     assert (row["listed_willett_factor"], row["listed_own_cutoff"], row["listed_dry"]) == (2, 1, 1)
     assert row["listed_willett_factor_over_dry"] == pytest.approx(2.0)
+
+
+ANNOTATED = """--------------------------------------------------------------------------------
+3,000 (100.0%)  PROGRAM TOTALS
+--------------------------------------------------------------------------------
+Ir                      file:function
+--------------------------------------------------------------------------------
+1,000 (33.33%)  ???:LIGGGHTS::PairStyles::Granular<X>::compute_force(LAMMPS_NS::PairGran*, int, int, int) [/b/liggghts]
+  700 (23.33%)  ???:LIGGGHTS::ContactModels::TangentialModel<2>::surfacesIntersect(A const&) [/b/liggghts]
+  300 (10.00%)  ???:wetgran::ReachGuard::check(LAMMPS_NS::LAMMPS*, char const*) [/b/liggghts]
+  500 (16.67%)  ./stdio-common/./stdio-common/printf_fp.c:__printf_fp_l [/usr/lib/x86_64-linux-gnu/libc.so.6]
+  400 (13.33%)  ???:LAMMPS_NS::FixNVESphere::initial_integrate(int) [/usr/lib/x86_64-linux-gnu/libliggghts.so.3.8.0]
+  100 ( 3.33%)  ???:0x0000000000012345 [/usr/lib/x86_64-linux-gnu/ld-linux-x86-64.so.2]
+"""
+
+
+def test_work_count_groups_callgrind_counts():
+    """bench/work_count.py: callgrind_annotate's counts by what they are for; this package's model
+    helpers count with the models, the dump's formatting apart, the totals line not at all."""
+    import work_count
+    totals = work_count.group_counts(ANNOTATED)
+    assert totals["pair: loop (Granular::compute_force)"] == 1000
+    assert totals["pair: contact models"] == 1000
+    assert totals[work_count.OUTPUT] == 500
+    assert totals["integration, gravity, glued grains (fix move)"] == 400
+    assert totals["kernel, other"] == 100 and sum(totals.values()) == 3000
+
+
+def test_series_throughput_ratios_per_round():
+    """bench/series_throughput.py: a layout's throughput is the sum over its runs going at once."""
+    import series_throughput
+    frame = pd.DataFrame([(0, "one_run_2_ranks", 0, 4e6), (0, "two_runs_1_rank", 0, 2.2e6),
+                          (0, "two_runs_1_rank", 1, 2.2e6), (0, "one_run_1_rank", 0, 2e6)],
+                         columns=["round", "layout", "run", "grain_steps_per_s"])
+    row = series_throughput.ratios(frame).iloc[0]
+    assert row["two_runs_1_rank_over_one_run_2_ranks"] == pytest.approx(1.1)
+    assert row["speed_up_1_to_2_ranks"] == pytest.approx(2.0)
+    assert row["each_of_two_runs_over_alone"] == pytest.approx(1.1)

@@ -74,14 +74,16 @@ STUDIES = [
      "45 degree sector, from the settled packing)", "neighlist_cost_ratios.csv", None, None),
     ("neighlist_cost_demo", "16b. The same on the demo quarter in steady shear (from restart files)",
      "neighlist_cost_demo_ratios.csv", None, None),
+    ("neighlist_cost_paper_shear", "16c. The same in the paper cell's steady shear (45 degree sector, from restart "
+     "files)", "neighlist_cost_paper_shear_ratios.csv", None, None),
     ("same_physics_sector45", "17. The paper cell in a 45 degree sector against the quarter (dry, one seed each)",
      "same_physics_sector45.csv", None, None),
     ("same_physics_sector45_vs_dt50", "17b. The 45 degree sector against the quarter at t_c/50 (dry, one seed each)",
      "same_physics_sector45_vs_dt50.csv", None, None),
-    ("neighlist_cost_paper_shear", "16c. The same in the paper cell's steady shear (45 degree sector, from restart "
-     "files)", "neighlist_cost_paper_shear_ratios.csv", None, None),
     ("series_throughput", "18. A series on two cores: one run on 2 ranks or two runs on 1 rank at once (paper cell, "
      "45 degree sector, steady shear)", "series_throughput_ratios.csv", None, None),
+    ("work_count", "19. The work counted: instructions per grain-step, dry against Willett (callgrind, paper cell, "
+     "45 degree sector, steady shear)", "work_count.csv", None, None),
 ]
 
 

@@ -7,7 +7,9 @@ seed) against the seed-to-seed scatter of the reference (standard deviation over
 in units of its own standard error (z); chance alone puts about one observable in five outside
 one sigma with 3 seeds, and |z| > 2 in one in twenty. Also the
 shear stage's wall time, paired, for the speed-up. With one seed in both (the paper scene),
---scatter-from names a series of several seeds whose scatter judges the single difference.
+--scatter-from names a series of several seeds whose scatter judges the single difference; with
+one seed in the reference and several in the candidate (and no --scatter-from), the candidate's
+mean is set against the reference's value and judged by the candidate's own scatter.
 
     /usr/bin/python3 bench/same_physics.py --reference results/paper/demo --candidate DIR \\
         --cases dry,willett_42nl --name deck_speed [--label "what changed"]
@@ -68,6 +70,27 @@ def compare_one_seed(case, seed, ref, cand, yardstick):
     return rows
 
 
+def compare_mean_to_one(case, ref, cands):
+    """One seed in the reference, several in the candidate (e.g. the quarter's one paper-scale run
+    against a cheaper scene's seeds): the candidate's mean against the reference's one value,
+    judged by the candidate's own seed scatter sigma; if the two series share it, the difference
+    of one realization and a mean of n has a standard deviation of sigma sqrt(1 + 1/n)."""
+    rows = []
+    for key in ref:
+        values = np.array([c[key] for c in cands], dtype=float)
+        row = {"case": case, "observable": key, "seeds": "1 vs {}".format(len(values)), "reference_mean": ref[key],
+               "candidate_mean": values.mean()}
+        if key == "shear_loop_s":
+            row["speed_up"] = ref[key] / values.mean()
+        else:
+            scatter = values.std(ddof=1)
+            difference = values.mean() - ref[key]
+            row.update(mean_difference=difference, seed_scatter=scatter, within_scatter=bool(abs(difference) <= scatter),
+                       z=difference / (scatter * np.sqrt(1 + 1 / len(values))) if scatter > 0 else np.nan)
+        rows.append(row)
+    return rows
+
+
 def compare(reference, candidate, cases, scatter_from=None):
     rows = []
     ref_runs, cand_runs = paper_report.load(reference), paper_report.load(candidate)
@@ -75,6 +98,9 @@ def compare(reference, candidate, cases, scatter_from=None):
         ref = {s["seed"]: observables(s) for s, _, _ in ref_runs.get(case, [])}
         cand = {s["seed"]: observables(s) for s, _, _ in cand_runs.get(case, [])}
         seeds = sorted(set(ref) & set(cand))
+        if len(ref) == 1 and len(cand) >= 2 and not scatter_from:
+            rows += compare_mean_to_one(case, next(iter(ref.values())), list(cand.values()))
+            continue
         if len(seeds) == 1 and scatter_from:
             rows += compare_one_seed(case, seeds[0], ref[seeds[0]], cand[seeds[0]], seed_scatter(scatter_from, case))
             continue

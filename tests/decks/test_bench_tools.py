@@ -326,3 +326,17 @@ def test_series_throughput_ratios_per_round():
     assert row["two_runs_1_rank_over_one_run_2_ranks"] == pytest.approx(1.1)
     assert row["speed_up_1_to_2_ranks"] == pytest.approx(2.0)
     assert row["each_of_two_runs_over_alone"] == pytest.approx(1.1)
+
+
+def test_a_series_mean_against_one_reference_run():
+    """bench/same_physics.py, one reference seed against three: the candidate's mean, its own
+    scatter as the yardstick, z over sigma sqrt(1 + 1/3)."""
+    import same_physics
+    ref = {"W_0.50H_mm": 12.0, "shear_loop_s": 300.0}
+    cands = [{"W_0.50H_mm": w, "shear_loop_s": 150.0} for w in (10.0, 11.0, 12.0)]
+    rows = {r["observable"]: r for r in same_physics.compare_mean_to_one("dry", ref, cands)}
+    assert rows["W_0.50H_mm"]["candidate_mean"] == pytest.approx(11.0)
+    assert rows["W_0.50H_mm"]["seed_scatter"] == pytest.approx(1.0)
+    assert rows["W_0.50H_mm"]["z"] == pytest.approx(-1.0 / np.sqrt(4 / 3))
+    assert rows["W_0.50H_mm"]["within_scatter"] is True
+    assert rows["shear_loop_s"]["speed_up"] == pytest.approx(2.0)

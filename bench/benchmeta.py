@@ -29,6 +29,15 @@ def machine():
             "libliggghts3": liggghts}
 
 
+def add_run_options(parser, root, work, name):
+    """The options every benchmark that runs the deck shares: the executable, where its runs go
+    (runs/WORK), and NAME of what it writes in bench/results."""
+    parser.add_argument("--liggghts", default=os.path.join(root, "build", "liggghts"))
+    parser.add_argument("--work", default=os.path.join(root, "runs", work))
+    parser.add_argument("--name", default=name)
+    parser.add_argument("--out", default=os.path.join(root, "bench", "results"))
+
+
 def write_meta(out_dir, name, started):
     meta = {"name": name, "date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
             "command": "/usr/bin/python3 " + " ".join([os.path.relpath(sys.argv[0])] + sys.argv[1:]),

@@ -96,10 +96,7 @@ def main(argv=None):
     p.add_argument("--rounds", type=int, default=3)
     p.add_argument("--nprocs", type=int, nargs="+", default=[1, 2])
     p.add_argument("--pause", help="pgrep -f pattern of processes to stop during each round")
-    p.add_argument("--liggghts", default=os.path.join(ROOT, "build", "liggghts"))
-    p.add_argument("--work", default=os.path.join(ROOT, "runs", "bench_neighlist"))
-    p.add_argument("--name", default="neighlist_cost")
-    p.add_argument("--out", default=os.path.join(ROOT, "bench", "results"))
+    benchmeta.add_run_options(p, ROOT, "bench_neighlist", "neighlist_cost")
     args = p.parse_args(argv)
     args.deck_vars = dict(args.var)
     if bool(args.packing) == bool(args.dry or args.willett) or bool(args.dry) != bool(args.willett):

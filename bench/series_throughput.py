@@ -71,10 +71,7 @@ def main(argv=None):
     p.add_argument("--steps", type=int, default=3000)
     p.add_argument("--rounds", type=int, default=3)
     p.add_argument("--pause", help="pgrep -f pattern of processes to stop during each round")
-    p.add_argument("--liggghts", default=os.path.join(ROOT, "build", "liggghts"))
-    p.add_argument("--work", default=os.path.join(ROOT, "runs", "bench_series_throughput"))
-    p.add_argument("--name", default="series_throughput")
-    p.add_argument("--out", default=os.path.join(ROOT, "bench", "results"))
+    benchmeta.add_run_options(p, ROOT, "bench_series_throughput", "series_throughput")
     args = p.parse_args(argv)
     args.deck_vars = dict(args.var)
     if args.case not in paper.BY_NAME:

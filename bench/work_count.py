@@ -117,12 +117,9 @@ def main(argv=None):
                    help="a deck variable of every run (e.g. sector 45 for runs of that sector)")
     p.add_argument("--steps", type=int, default=2000)
     p.add_argument("--variants", default=",".join(v for v, _, _ in VARIANTS))
-    p.add_argument("--liggghts", default=os.path.join(ROOT, "build", "liggghts"))
-    p.add_argument("--work", default=os.path.join(ROOT, "runs", "bench_work_count"))
+    benchmeta.add_run_options(p, ROOT, "bench_work_count", "work_count")
     p.add_argument("--reuse", action="store_true",
                    help="take a variant's count from its work directory when a run there finished (resumable)")
-    p.add_argument("--name", default="work_count")
-    p.add_argument("--out", default=os.path.join(ROOT, "bench", "results"))
     args = p.parse_args(argv)
     args.deck_vars = dict(args.var)
     if not shutil.which("valgrind") or not shutil.which("callgrind_annotate"):

@@ -73,7 +73,9 @@ def aggregate(runs, cases):
         row["grains"] = summaries[0]["grains"]
         steps = sorted({float(s["dt"]) for s in summaries})
         row["dt_us"] = 1e6 * steps[0] if len(steps) == 1 else np.nan  # nan: the seeds' steps differ
-        row["nprocs"] = summaries[0]["nprocs"]
+        # the seeds may have run on different ranks, or two at once (bench/paper.py --parallel)
+        row["nprocs"] = "/".join(str(n) for n in sorted({s["nprocs"] for s in summaries}))
+        row["at_once"] = max(s.get("parallel", 1) for s in summaries)
         rows.append(row)
     return pd.DataFrame(rows)
 
@@ -199,9 +201,10 @@ def table_row(row, first):
     """One line of a series table: `first` is the case (a scene's table) or case and scene (the index)."""
     def value(key, unit="", scale=1.0):
         return report.with_error(row[key], row[key + "_err"], unit, scale)
-    return "| {} | {} | {} | {} | {} | {} | {} | {:.2f} | {:.2f} | {:.0f} s ({} MPI ranks, {} grains) | {} |".format(
+    at_once = ", up to {} runs at once".format(row["at_once"]) if row.get("at_once", 1) > 1 else ""
+    return "| {} | {} | {} | {} | {} | {} | {} | {:.2f} | {:.2f} | {:.0f} s ({} MPI ranks{}, {} grains) | {} |".format(
         first, row["seeds"], value("mu_m"), value("c", "Pa"), value("mu_m_origin"), value("R_c_0.50H", scale=1e-3),
-        value("W_0.50H", scale=1e-3), row["drive_ratio"], row["dt_us"], row["wall_s_per_run"], row["nprocs"],
+        value("W_0.50H", scale=1e-3), row["drive_ratio"], row["dt_us"], row["wall_s_per_run"], row["nprocs"], at_once,
         row["grains"], PAPER_SAYS.get(row["case"], ""))
 
 

@@ -112,6 +112,7 @@ def test_parallel_runs_share_out_the_seeds(liggghts, tmp_path):
     assert "2 runs, 0 done, 2 to run on 1 ranks, 2 at once" in out and out.count("[1/1] dry seed") == 2
     table = pd.read_csv(tmp_path / "results" / "tiny" / "series.csv")
     assert list(table["case"]) == ["dry"] and (table["seeds"] == 2).all()
+    assert "1 MPI ranks, up to 2 runs at once" in (tmp_path / "results" / "tiny" / "README.md").read_text()
     spans = []
     for seed in (15485863, 179424673):
         summary = json.load(open(tmp_path / "results" / "tiny" / "runs" / "dry_s{}".format(seed) / "summary.json"))

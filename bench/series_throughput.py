@@ -29,12 +29,13 @@ import balance_cost  # noqa: E402
 import benchmeta  # noqa: E402
 import paper  # noqa: E402
 
-LAYOUTS = ("one_run_2_ranks", "two_runs_1_rank", "one_run_1_rank")
+# layout -> (runs at once, ranks each)
+LAYOUTS = {"one_run_2_ranks": (1, 2), "two_runs_1_rank": (2, 1), "one_run_1_rank": (1, 1)}
 
 
 def layout_runs(args, layout, work):
     """The runs of one layout, those of two_runs_1_rank started together; a row each."""
-    count, nprocs = (2, 1) if layout == "two_runs_1_rank" else (1, 2 if layout == "one_run_2_ranks" else 1)
+    count, nprocs = LAYOUTS[layout]
     model_vars = dict(paper.BY_NAME[args.case].variables, **args.deck_vars)
     model = paper.BY_NAME[args.case].model
     with concurrent.futures.ThreadPoolExecutor(count) as pool:
@@ -82,7 +83,7 @@ def main(argv=None):
     rows = []
     for k in range(args.rounds):
         with benchmeta.paused(args.pause):
-            for layout in (LAYOUTS if k % 2 == 0 else LAYOUTS[::-1]):
+            for layout in (list(LAYOUTS) if k % 2 == 0 else list(LAYOUTS)[::-1]):
                 for row in layout_runs(args, layout, args.work):
                     row["round"] = k
                     rows.append(row)

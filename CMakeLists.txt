@@ -38,6 +38,7 @@ target_include_directories(wetgran_laws INTERFACE "${CMAKE_SOURCE_DIR}/src-plugi
 add_executable(liggghts
     src-plugin/main.cpp
     src-plugin/run_time_styles.cpp
+    src-plugin/fused/register_fused_pairs.cpp
     src-plugin/liquid/compute_liquid_migration.cpp
     src-plugin/liquid/fix_liquid_migration.cpp
     src-plugin/neighlist/fix_neighlist_bonded.cpp

@@ -66,7 +66,7 @@ def ratios(frame):
 def timed_run(args, name, model, deck_vars, nprocs, restart):
     """One timed run of a variant: from the packing (restart None) or resumed from `restart`."""
     work = os.path.join(args.work, "{}_{}".format(name, nprocs))
-    model_vars = dict(paper.BY_NAME["willett_42nl"].variables, **deck_vars) if model == "willett" else {}
+    model_vars = dict(paper.BY_NAME["willett_42nl"].variables if model == "willett" else {}, **deck_vars)
     if restart:
         row = balance_cost.resume(os.path.abspath(args.liggghts), restart, args.scene, args.steps, "yes", work, model,
                                   dict(model_vars, **args.deck_vars), nprocs)
@@ -84,8 +84,35 @@ def timed_run(args, name, model, deck_vars, nprocs, restart):
     return row
 
 
-def main(argv=None):
-    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+def run_rounds(args, variants, restarts, same_pairs):
+    """args.rounds interleaved rounds of every (name, model, deck_vars) in `variants` on each of
+    args.nprocs (the orders reversed every other round), each from restarts[model] (None: from
+    args.packing); args.pause stopped meanwhile. For each (a, b) of `same_pairs`, b's rows say
+    whether its last particle dump is a's, byte for byte (same_last_dump)."""
+    rows = []
+    for k in range(args.rounds):
+        ranks = args.nprocs if k % 2 == 0 else args.nprocs[::-1]
+        with benchmeta.paused(args.pause):
+            for n in ranks:
+                for name, model, deck_vars in (variants if k % 2 == 0 else variants[::-1]):
+                    restart = os.path.abspath(restarts[model]) if restarts[model] else None
+                    row = timed_run(args, name, model, deck_vars, n, restart)
+                    row["round"] = k
+                    rows.append(row)
+                    print("round {} {} on {} rank(s): {:.1f} s for {} steps ({:.3g} grain-steps/s), {} pairs "
+                          "listed".format(k, name, n, row["seconds"], row["steps"], row["grain_steps_per_s"],
+                                          row["listed_pairs"]), flush=True)
+                dumps = {r["variant"]: r["last_dump"] for r in rows if r["round"] == k and r["nprocs"] == n}
+                for a, b in same_pairs:
+                    same = filecmp.cmp(dumps[a], dumps[b], shallow=False)
+                    for r in rows:
+                        if r["round"] == k and r["nprocs"] == n and r["variant"] == b:
+                            r["same_last_dump"] = same
+    return rows
+
+
+def add_start_options(p):
+    """Where the timed runs start, as run_rounds takes it."""
     p.add_argument("--packing", help="a settled packing of the scene (the deck's packing_dir/<scene>_sector<DEG>.data)")
     p.add_argument("--dry", help="restart file of a dry run in steady shear (run_info.json beside it)")
     p.add_argument("--willett", help="restart file of a Willett 42 nl run in steady shear")
@@ -96,34 +123,26 @@ def main(argv=None):
     p.add_argument("--rounds", type=int, default=3)
     p.add_argument("--nprocs", type=int, nargs="+", default=[1, 2])
     p.add_argument("--pause", help="pgrep -f pattern of processes to stop during each round")
-    benchmeta.add_run_options(p, ROOT, "bench_neighlist", "neighlist_cost")
-    args = p.parse_args(argv)
+
+
+def check_start_options(p, args):
     args.deck_vars = dict(args.var)
     if bool(args.packing) == bool(args.dry or args.willett) or bool(args.dry) != bool(args.willett):
         p.error("give --packing, or --dry and --willett")
     for path in (args.packing, args.dry, args.willett):
         if path and not os.path.exists(path):
             p.error("no such file {}".format(path))
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    add_start_options(p)
+    benchmeta.add_run_options(p, ROOT, "bench_neighlist", "neighlist_cost")
+    args = p.parse_args(argv)
+    check_start_options(p, args)
     started = time.time()
-    restarts = {"dry": args.dry, "willett": args.willett}
-    rows = []
-    for k in range(args.rounds):
-        ranks = args.nprocs if k % 2 == 0 else args.nprocs[::-1]
-        with benchmeta.paused(args.pause):
-            for n in ranks:
-                for name, model, deck_vars in (VARIANTS if k % 2 == 0 else VARIANTS[::-1]):
-                    restart = os.path.abspath(restarts[model]) if restarts[model] else None
-                    row = timed_run(args, name, model, deck_vars, n, restart)
-                    row["round"] = k
-                    rows.append(row)
-                    print("round {} {} on {} rank(s): {:.1f} s for {} steps ({:.3g} grain-steps/s), {} pairs "
-                          "listed".format(k, name, n, row["seconds"], row["steps"], row["grain_steps_per_s"],
-                                          row["listed_pairs"]), flush=True)
-                dumps = {r["variant"]: r["last_dump"] for r in rows if r["round"] == k and r["nprocs"] == n}
-                same = filecmp.cmp(dumps["willett_full_list"], dumps["willett_cut_list"], shallow=False)
-                for r in rows:
-                    if r["round"] == k and r["nprocs"] == n:
-                        r["same_last_dump"] = same if r["variant"] == "willett_cut_list" else None
+    rows = run_rounds(args, VARIANTS, {"dry": args.dry, "willett": args.willett},
+                      [("willett_full_list", "willett_cut_list")])
     frame = pd.DataFrame(rows).drop(columns=["last_dump"])
     frame.to_csv(os.path.join(args.out, args.name + ".csv"), index=False)
     per_round = ratios(frame)

@@ -1,5 +1,7 @@
 #include "register_variants.h"
 
+#include "fused/register_fused_pairs.h"
+
 #include <iostream>
 #include <sstream>
 #include <vector>
@@ -26,5 +28,7 @@ void Wetgran::registerOptimizedVariants()
     std::streambuf *cerr = std::cerr.rdbuf(swallowed.rdbuf());
     for (VariantRegistrar registrar : registrars())
         registrar();
+    // Last: the fused loops replace the generated variants of the same hash.
+    registerFusedPairLoops();
     std::cerr.rdbuf(cerr);
 }

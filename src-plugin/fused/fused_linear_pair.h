@@ -1,0 +1,446 @@
+// pair_style gran model hooke/stiffness tangential history [cohesion C] with surface default and
+// no rolling friction, in one loop written for it (doc/fused_pair_loop.md).
+//
+// LIGGGHTS' generic pair loop (pair_gran_base.h) fills a 60-field SurfacesIntersectData and two
+// ForceData for every listed pair and calls five sub-models through it: in the paper cell's steady
+// shear that is ~270 instructions per listed pair before any force is computed, and ~320 more per
+// contact in the normal and tangential models (bench/notes/work_count.md). This loop reads the
+// same coefficient tables and settings, keeps the same contact history (the sub-models are those
+// of LIGGGHTS' own ContactModel, which it wraps), and does the same floating-point operations in
+// the same order, so that trajectories are the same to the last bit (tests/decks/test_fused_loop.py);
+// it only skips the bookkeeping. Cohesion models (ours) are called through the data LIGGGHTS would
+// hand them.
+//
+// Everything it does not do itself runs LIGGGHTS' own loop, in the same step: the energy and
+// heat-tracking settings, multicontact, rigid bodies, inserted streams, contact-force storage,
+// and the extra pass of compute pair/gran/local. `fused_loop off` in the pair style always runs it.
+#ifndef WETGRAN_FUSED_LINEAR_PAIR_H
+#define WETGRAN_FUSED_LINEAR_PAIR_H
+
+#include <cmath>
+#include <vector>
+
+#include "contact_models.h"
+// The packaged fix_insert_stream_predefined.h (a premium stub that pair_gran_base.h includes)
+// derives from FixInsertStream without including its header.
+#include "fix_insert_stream.h"
+#include "pair_gran_base.h"
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "force.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "update.h"
+
+namespace Wetgran {
+
+// The linear spring-dashpot and Coulomb slider's coefficients and switches, read from LIGGGHTS'
+// NormalModel<HOOKE_STIFFNESS> and TangentialModel<TANGENTIAL_HISTORY> (fused_access.h).
+struct LinearContactSetup {
+    double **kn, **kt, **gamman, **gammat, **mu;
+    bool tangentialDamping, absoluteDamping, limitForce;
+    bool energyTracking;  // computeElasticPotential, computeDissipatedEnergy, heating_*: not fused
+    int shearOffset;      // of shearx, sheary, shearz in the contact history
+};
+
+// Per type pair, what the models compute from the tables per contact: k / nktv2p.
+struct LinearTypeTables {
+    int ntypes;
+    std::vector<double> knScaled, ktScaled, gamman, gammat, mu;
+    void fill(const LinearContactSetup &setup, int ntypes, double nktv2p)
+    {
+        this->ntypes = ntypes;
+        const int n = (ntypes + 1) * (ntypes + 1);
+        knScaled.assign(n, 0.0); ktScaled.assign(n, 0.0);
+        gamman.assign(n, 0.0); gammat.assign(n, 0.0); mu.assign(n, 0.0);
+        for (int a = 1; a <= ntypes; ++a)
+            for (int b = 1; b <= ntypes; ++b) {
+                const int k = a * (ntypes + 1) + b;
+                // The same division the normal model does per contact: the same quotient.
+                knScaled[k] = setup.kn[a][b] / nktv2p;
+                ktScaled[k] = setup.kt[a][b] / nktv2p;
+                gamman[k] = setup.gamman[a][b];
+                gammat[k] = setup.gammat[a][b];
+                mu[k] = setup.mu[a][b];
+            }
+    }
+    int index(int a, int b) const { return a * (ntypes + 1) + b; }
+};
+
+// Access: how to reach the sub-models of LIGGGHTS' generic style for one variant
+// (register_fused_pairs.cpp). Access::Generic is PairStyles::Granular<ContactModel<Style> >, which
+// owns the sub-models and is the fallback; Access::model(), ::cohesion() and ::setup() read it.
+template <typename Access>
+class FusedLinearPair : public LIGGGHTS::PairStyles::IGranularPairStyle, private LAMMPS_NS::Pointers {
+public:
+    typedef LIGGGHTS::ContactModels::SurfacesIntersectData SurfacesIntersectData;
+    typedef LIGGGHTS::ContactModels::ForceData ForceData;
+    typedef typename Access::Generic Generic;
+    typedef typename Access::Cohesion CohesionModel;
+    static const bool HAS_COHESION = Access::HAS_COHESION;
+
+    FusedLinearPair(LAMMPS_NS::LAMMPS *lmp, LAMMPS_NS::PairGran *parent, int64_t hash)
+        : LAMMPS_NS::Pointers(lmp), generic_(lmp, parent, hash), fused_(true), announced_(false), setup_(), maxType_(0)
+    {
+    }
+
+    // LIGGGHTS' own settings parse, with one keyword more: fused_loop on/off.
+    void settings(int nargs, char **args, LIGGGHTS::IContactHistorySetup *hsetup)
+    {
+        ::Settings parsed(lmp);
+        Access::model(generic_).registerSettings(parsed);
+        parsed.registerOnOff("fused_loop", fused_, true);
+        const bool ok = parsed.parseArguments(nargs, args);
+        Access::model(generic_).postSettings(hsetup);
+        if (!ok) error->all(FLERR, parsed.error_message.c_str());
+    }
+
+    void init_granular()
+    {
+        generic_.init_granular();
+        setup_ = Access::setup(generic_);
+        // The registry's tables reach the largest type in use (PropertyRegistry::max_type, a
+        // collective call: once per run), not ntypes.
+        maxType_ = force->registry.max_type();
+        announce();
+    }
+
+    void write_restart_settings(FILE *fp) { generic_.write_restart_settings(fp); }
+    void read_restart_settings(FILE *fp, int64_t hashcode) { generic_.read_restart_settings(fp, hashcode); }
+    int get_history_offset(const std::string hname) { return generic_.get_history_offset(hname); }
+    double stressStrainExponent() { return generic_.stressStrainExponent(); }
+    int64_t hashcode() { return generic_.hashcode(); }
+    bool contact_match(const std::string mtype, const std::string model) { return generic_.contact_match(mtype, model); }
+
+    void compute_force(LAMMPS_NS::PairGran *pg, int eflag, int vflag, int addflag)
+    {
+        if (fusable(pg, addflag)) fusedPass(pg, eflag, vflag);
+        else generic_.compute_force(pg, eflag, vflag, addflag);
+    }
+
+private:
+    // Says once which loop runs, on rank 0's screen and log.
+    void announce()
+    {
+        if (announced_ || comm->me != 0) return;
+        announced_ = true;
+        const char *loop = !fused_ ? "LIGGGHTS' own pair loop (fused_loop off)"
+            : setup_.energyTracking ? "LIGGGHTS' own pair loop (energy or heat tracking is on)"
+            : "the fused pair loop";
+        const char *format = "pair_style gran model hooke/stiffness tangential history cohesion %s: %s "
+                             "(doc/fused_pair_loop.md)\n";
+        if (screen) fprintf(screen, format, Access::cohesionName(), loop);
+        if (logfile) fprintf(logfile, format, Access::cohesionName(), loop);
+    }
+
+    // What the fused pass does not do itself goes to LIGGGHTS' loop (see the top of this file).
+    bool fusable(LAMMPS_NS::PairGran *pg, int addflag)
+    {
+        return fused_ && !setup_.energyTracking && pg->computeflag() && !(addflag && pg->cpl())
+            && pg->listgranhistory && !pg->storeSumDelta() && !pg->fr_pair()
+            && !pg->store_sum_normal_force() && !pg->storeContactForces()
+            && !pg->storeContactForcesStress() && atom->sphere_flag && !atom->shapetype_flag
+            && modify->n_fixes_style("insert/stream/predefined") == 0;
+    }
+
+    static void addForces(double relax, double *f, double *torque, const ForceData &forces)
+    {
+        for (int k = 0; k < 3; ++k) {
+            f[k] += relax * forces.delta_F[k];
+            torque[k] += relax * forces.delta_torque[k];
+        }
+    }
+
+    void applyPair(LAMMPS_NS::PairGran *pg, int i, int j, int nlocal, int newtonPair, const double *delta,
+                   const ForceData &iForces, const ForceData &jForces)
+    {
+        double **f = atom->f;
+        double **torque = atom->torque;
+        addForces(pg->relax(i), f[i], torque[i], iForces);
+        if (newtonPair || j < nlocal) addForces(pg->relax(j), f[j], torque[j], jForces);
+        if (pg->evflag)
+            pg->ev_tally_xyz(i, j, nlocal, newtonPair, 0.0, 0.0, iForces.delta_F[0], iForces.delta_F[1],
+                             iForces.delta_F[2], delta[0], delta[1], delta[2]);
+    }
+
+    void fusedPass(LAMMPS_NS::PairGran *pg, int eflag, int vflag);
+
+    Generic generic_;
+    bool fused_;
+    bool announced_;
+    LinearContactSetup setup_;
+    int maxType_;
+    LinearTypeTables tables_;
+};
+
+template <typename Access>
+void FusedLinearPair<Access>::fusedPass(LAMMPS_NS::PairGran *pg, int eflag, int vflag)
+{
+    using namespace LIGGGHTS::ContactModels;
+    if (eflag || vflag) pg->ev_setup(eflag, vflag);
+    else pg->evflag = pg->vflag_fdotr = 0;
+
+    const int maxType = maxType_;
+    tables_.fill(setup_, maxType, force->nktv2p);
+    const double *const knTable = &tables_.knScaled[0];
+    const double *const ktTable = &tables_.ktScaled[0];
+    const double *const gammanTable = &tables_.gamman[0];
+    const double *const gammatTable = &tables_.gammat[0];
+    const double *const muTable = &tables_.mu[0];
+    const int typeStride = maxType + 1;
+    const bool absoluteDamping = setup_.absoluteDamping;
+    const bool tangentialDamping = setup_.tangentialDamping;
+    const bool limitForce = setup_.limitForce;
+    const int shearOffset = setup_.shearOffset;
+
+    double **x = atom->x;
+    double **v = atom->v;
+    double **omega = atom->omega;
+    const double *radius = atom->radius;
+    const double *rmass = atom->rmass;
+    const double *mass = atom->mass;
+    const int *type = atom->type;
+    const int *mask = atom->mask;
+    const int nlocal = atom->nlocal;
+    const int newtonPair = force->newton_pair;
+    const int freezeBit = pg->freeze_group_bit();
+    const double dt = update->dt;
+    const bool updateHistory = pg->shearupdate();  // computeflag is set (fusable)
+    const int dnum = pg->dnum();
+    // The generic loop's test, (factor^2 * radsum) * radsum, evaluated in the same order.
+    const double closeFactor = neighbor->contactDistanceFactor * neighbor->contactDistanceFactor;
+
+    const int inum = pg->list->inum;
+    const int *ilist = pg->list->ilist;
+    const int *numneigh = pg->list->numneigh;
+    int **firstneigh = pg->list->firstneigh;
+    int **firstFlags = pg->listgranhistory->firstneigh;
+    double **firstHistory = pg->listgranhistory->firstdouble;
+
+    // What a cohesion model is handed, as the generic loop fills it.
+    SurfacesIntersectData sidata;
+    ForceData iForces, jForces;
+    sidata.area_ratio = 1.0;
+    sidata.is_wall = false;
+    sidata.computeflag = pg->computeflag();
+    sidata.shearupdate = pg->shearupdate();
+    sidata.is_non_spherical = false;
+    sidata.mesh = NULL;
+    sidata.fix_mesh = NULL;
+    CohesionModel &cohesion = Access::cohesion(generic_);
+    if (HAS_COHESION) cohesion.beginPass(sidata, iForces, jForces);
+
+    for (int ii = 0; ii < inum; ++ii) {
+        const int i = ilist[ii];
+        const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
+        const double radi = radius[i];
+        const int itype = type[i];
+        // (No history arrays before the first neighbour list: LIGGGHTS' loop copes, so must this.)
+        int *const flagsOfI = firstFlags ? firstFlags[i] : NULL;
+        double *const historyOfI = firstHistory ? firstHistory[i] : NULL;
+        const int *const jlist = firstneigh[i];
+        const int jnum = numneigh[i];
+
+        for (int jj = 0; jj < jnum; ++jj) {
+            const int j = jlist[jj] & NEIGHMASK;
+            const double delta[3] = {xi - x[j][0], yi - x[j][1], zi - x[j][2]};
+            const double rsq = delta[0] * delta[0] + delta[1] * delta[1] + delta[2] * delta[2];
+            const double radj = radius[j];
+            const double radsum = radi + radj;
+            const bool touching = rsq < radsum * radsum;
+            if (!touching && !(rsq < closeFactor * radsum * radsum)) continue;
+
+            const int jtype = type[j];
+            int *const flags = flagsOfI ? &flagsOfI[jj] : NULL;
+            double *const history = historyOfI ? &historyOfI[dnum * jj] : NULL;
+            if (HAS_COHESION) {
+                sidata.i = i;
+                sidata.j = j;
+                sidata.radi = radi;
+                sidata.radj = radj;
+                sidata.radsum = radsum;
+                sidata.rsq = rsq;
+                sidata.delta[0] = delta[0];
+                sidata.delta[1] = delta[1];
+                sidata.delta[2] = delta[2];
+                sidata.contact_flags = flags;
+                sidata.contact_history = history;
+                sidata.v_i = v[i];
+                sidata.v_j = v[j];
+                sidata.itype = itype;
+                sidata.jtype = jtype;
+            }
+
+            if (!touching) {
+                // On the gap within the contact distance: normal, cohesion and tangential models'
+                // surfacesClose (only a cohesion model applies a force here).
+                iForces.reset();
+                jForces.reset();
+                if (flags) *flags |= CONTACT_NORMAL_MODEL;
+                sidata.has_force_update = false;
+                if (HAS_COHESION) cohesion.surfacesClose(sidata, iForces, jForces);
+                if (flags) *flags &= ~CONTACT_TANGENTIAL_MODEL;
+                if (history) {
+                    double *const shear = &history[shearOffset];
+                    shear[0] = 0.0;
+                    shear[1] = 0.0;
+                    shear[2] = 0.0;
+                }
+                if (HAS_COHESION && sidata.has_force_update) applyPair(pg, i, j, nlocal, newtonPair, delta, iForces, jForces);
+                continue;
+            }
+
+            // Touching: the sphere's normal and the effective mass, as the generic loop has them.
+            const double r = std::sqrt(rsq);
+            const double rinv = 1.0 / r;
+            const double en[3] = {delta[0] * rinv, delta[1] * rinv, delta[2] * rinv};
+            const int types = itype * typeStride + jtype;
+            double gamman = gammanTable[types];
+            double gammat = gammatTable[types];
+            if (!absoluteDamping || HAS_COHESION) {
+                double mi = rmass ? rmass[i] : mass[itype];
+                double mj = rmass ? rmass[j] : mass[jtype];
+                double meff = mi * mj / (mi + mj);
+                if (mask[i] & freezeBit) meff = mj;
+                if (mask[j] & freezeBit) meff = mi;
+                if (!absoluteDamping) {
+                    gamman = meff * gamman;
+                    gammat = meff * gammat;
+                }
+                sidata.mi = mi;
+                sidata.mj = mj;
+                sidata.meff = meff;
+            }
+            if (!tangentialDamping) gammat = 0.0;
+
+            // Surface model default: relative velocity at the contact point.
+            const double *const vi = v[i];
+            const double *const vj = v[j];
+            const double *const wi = omega[i];
+            const double *const wj = omega[j];
+            const double vr1 = vi[0] - vj[0];
+            const double vr2 = vi[1] - vj[1];
+            const double vr3 = vi[2] - vj[2];
+            const double vn = vr1 * en[0] + vr2 * en[1] + vr3 * en[2];
+            const double vt1 = vr1 - vn * en[0];
+            const double vt2 = vr2 - vn * en[1];
+            const double vt3 = vr3 - vn * en[2];
+            const double deltan = radsum - r;
+            const double cri = radi - 0.5 * deltan;
+            const double crj = radj - 0.5 * deltan;
+            const double wr1 = (cri * wi[0] + crj * wj[0]) * rinv;
+            const double wr2 = (cri * wi[1] + crj * wj[1]) * rinv;
+            const double wr3 = (cri * wi[2] + crj * wj[2]) * rinv;
+            const double vtr1 = vt1 - (delta[2] * wr2 - delta[1] * wr3);
+            const double vtr2 = vt2 - (delta[0] * wr3 - delta[2] * wr1);
+            const double vtr3 = vt3 - (delta[1] * wr1 - delta[0] * wr2);
+
+            // Normal model hooke/stiffness: spring and dashpot.
+            if (flags) *flags |= CONTACT_NORMAL_MODEL;
+            const double kt = ktTable[types];
+            double Fn = -gamman * vn + knTable[types] * deltan;
+            if (limitForce && Fn < 0.0) Fn = 0.0;
+            iForces.reset();
+            jForces.reset();
+            iForces.delta_F[0] += Fn * en[0];
+            iForces.delta_F[1] += Fn * en[1];
+            iForces.delta_F[2] += Fn * en[2];
+            jForces.delta_F[0] += -iForces.delta_F[0];
+            jForces.delta_F[1] += -iForces.delta_F[1];
+            jForces.delta_F[2] += -iForces.delta_F[2];
+
+            if (HAS_COHESION) {
+                sidata.r = r;
+                sidata.rinv = rinv;
+                sidata.en[0] = en[0];
+                sidata.en[1] = en[1];
+                sidata.en[2] = en[2];
+                sidata.omega_i = omega[i];
+                sidata.omega_j = omega[j];
+                sidata.vn = vn;
+                sidata.deltan = deltan;
+                sidata.cri = cri;
+                sidata.crj = crj;
+                sidata.wr1 = wr1;
+                sidata.wr2 = wr2;
+                sidata.wr3 = wr3;
+                sidata.vtr1 = vtr1;
+                sidata.vtr2 = vtr2;
+                sidata.vtr3 = vtr3;
+                sidata.P_diss = 0.0;
+                sidata.Fn = Fn;
+                sidata.kn = knTable[types];
+                sidata.kt = kt;
+                sidata.gamman = gamman;
+                sidata.gammat = gammat;
+                cohesion.surfacesIntersect(sidata, iForces, jForces);
+                Fn = sidata.Fn;  // a cohesion model may add to it (tangential_reduce)
+            }
+
+            // Tangential model history: the spring's elongation, rotated into the contact plane
+            // and cut at Coulomb's limit.
+            if (flags) *flags |= CONTACT_TANGENTIAL_MODEL;
+            double *const shear = &history[shearOffset];
+            if (updateHistory) {
+                shear[0] += vtr1 * dt;
+                shear[1] += vtr2 * dt;
+                shear[2] += vtr3 * dt;
+                const double rsht = shear[0] * en[0] + shear[1] * en[1] + shear[2] * en[2];
+                shear[0] -= rsht * en[0];
+                shear[1] -= rsht * en[1];
+                shear[2] -= rsht * en[2];
+            }
+            const double shrmag = std::sqrt(shear[0] * shear[0] + shear[1] * shear[1] + shear[2] * shear[2]);
+            double Ft1 = -(kt * shear[0]);
+            double Ft2 = -(kt * shear[1]);
+            double Ft3 = -(kt * shear[2]);
+            const double ftShear = kt * shrmag;
+            const double ftFriction = muTable[types] * std::fabs(Fn);
+            if (ftShear > ftFriction) {
+                if (shrmag != 0.0) {
+                    const double ratio = ftFriction / ftShear;
+                    Ft1 *= ratio;
+                    Ft2 *= ratio;
+                    Ft3 *= ratio;
+                    if (updateHistory) {
+                        shear[0] = -Ft1 / kt;
+                        shear[1] = -Ft2 / kt;
+                        shear[2] = -Ft3 / kt;
+                    }
+                } else {
+                    Ft1 = Ft2 = Ft3 = 0.0;
+                }
+            } else {
+                Ft1 -= gammat * vtr1;
+                Ft2 -= gammat * vtr2;
+                Ft3 -= gammat * vtr3;
+            }
+            const double tor1 = en[1] * Ft3 - en[2] * Ft2;
+            const double tor2 = en[2] * Ft1 - en[0] * Ft3;
+            const double tor3 = en[0] * Ft2 - en[1] * Ft1;
+            iForces.delta_F[0] += Ft1;
+            iForces.delta_F[1] += Ft2;
+            iForces.delta_F[2] += Ft3;
+            jForces.delta_F[0] += -Ft1;
+            jForces.delta_F[1] += -Ft2;
+            jForces.delta_F[2] += -Ft3;
+            iForces.delta_torque[0] += -cri * tor1;
+            iForces.delta_torque[1] += -cri * tor2;
+            iForces.delta_torque[2] += -cri * tor3;
+            jForces.delta_torque[0] += -crj * tor1;
+            jForces.delta_torque[1] += -crj * tor2;
+            jForces.delta_torque[2] += -crj * tor3;
+
+            if (HAS_COHESION) cohesion.endSurfacesIntersect(sidata, iForces, jForces);
+            applyPair(pg, i, j, nlocal, newtonPair, delta, iForces, jForces);
+        }
+    }
+
+    if (HAS_COHESION) cohesion.endPass(sidata, iForces, jForces);
+}
+
+} // namespace Wetgran
+
+#endif

@@ -1,0 +1,79 @@
+"""The fused pair loop (src-plugin/fused/, doc/fused_pair_loop.md) against LIGGGHTS' own loop
+(`-var fused_loop 0`, pair_style keyword `fused_loop off`): the split-bottom deck's tiny scene
+gives the same trajectory to the last bit (restart files and write_data packings compared byte
+for byte) for the filling, for dry, linear/irreversible and willett/capillary shearing, and on 2
+ranks in a periodic sector. A change of one part in 1e6 of the friction coefficient gives other
+bytes, so the comparison can fail."""
+import filecmp
+import os
+import re
+
+import pytest
+
+from test_splitbottom import run_splitbottom
+
+ANNOUNCE = re.compile(r"pair_style gran model hooke/stiffness tangential history cohesion (\S+): (.*) \(doc/fused")
+
+
+def same_files(a, b, names):
+    for name in names:
+        assert filecmp.cmp(os.path.join(a, name), os.path.join(b, name), shallow=False), name
+
+
+def restart_files(out):
+    return sorted(n for n in os.listdir(out) if n.startswith("restart."))
+
+
+@pytest.fixture(scope="module")
+def fills(liggghts, tmp_path_factory):
+    """The tiny scene filled twice, dry, with each loop."""
+    work = tmp_path_factory.mktemp("fused")
+    outputs = {}
+    for loop in (1, 0):
+        outputs[loop] = run_splitbottom(liggghts, work, scene="tiny", model="dry", out=work / "fill{}".format(loop),
+                                        packing_dir=work / "packings{}".format(loop), fused_loop=loop)
+    return work, outputs
+
+
+def test_the_filling_is_the_same_to_the_last_bit(fills):
+    work, outputs = fills
+    same_files(str(work / "packings1"), str(work / "packings0"), ["tiny_sector0.data"])
+    assert ANNOUNCE.search(outputs[1]).groups() == ("off", "the fused pair loop")
+    assert ANNOUNCE.search(outputs[0]).groups() == ("off", "LIGGGHTS' own pair loop (fused_loop off)")
+
+
+@pytest.mark.parametrize("model, cohesion", [("dry", "off"), ("linear_irreversible", "linear/irreversible"),
+                                             ("willett", "willett/capillary")])
+def test_the_shear_is_the_same_to_the_last_bit(liggghts, fills, model, cohesion):
+    work, _ = fills
+    outs = {}
+    for loop in (1, 0):
+        outs[loop] = str(work / "{}_{}".format(model, loop))
+        output = run_splitbottom(liggghts, work, scene="tiny", model=model, fill=0, out=outs[loop],
+                                 packing_dir=work / "packings1", restart_every=600, fused_loop=loop)
+        assert ANNOUNCE.search(output).group(1) == cohesion
+    names = restart_files(outs[1])
+    assert len(names) == 2
+    same_files(outs[1], outs[0], names + ["particles.1236.dump", "contacts.1236.dump"])
+
+
+def test_two_ranks_in_a_sector_are_the_same_to_the_last_bit(liggghts, tmp_path):
+    outs = {}
+    for loop in (1, 0):
+        outs[loop] = str(tmp_path / "willett_{}".format(loop))
+        run_splitbottom(liggghts, tmp_path, nprocs=2, scene="tiny", model="willett", sector=90, out=outs[loop],
+                        packing_dir=tmp_path / "packings{}".format(loop), restart_every=600, fused_loop=loop)
+    same_files(str(tmp_path / "packings1"), str(tmp_path / "packings0"), ["tiny_sector90.data"])
+    same_files(outs[1], outs[0], restart_files(outs[1]))
+
+
+def test_a_different_trajectory_gives_other_bytes(liggghts, fills):
+    """The check above can fail: mu 0.01 -> 0.01000001 changes the restart files."""
+    work, _ = fills
+    outs = {}
+    for mu in ("0.01", "0.01000001"):
+        outs[mu] = str(work / "mu_{}".format(mu))
+        run_splitbottom(liggghts, work, scene="tiny", model="dry", fill=0, out=outs[mu], mu=mu,
+                        packing_dir=work / "packings1", restart_every=600)
+    name = restart_files(outs["0.01"])[-1]
+    assert not filecmp.cmp(os.path.join(outs["0.01"], name), os.path.join(outs["0.01000001"], name), shallow=False)

@@ -59,6 +59,13 @@ target_include_directories(liggghts PRIVATE
 target_include_directories(liggghts SYSTEM PRIVATE "${LIGGGHTS_INCLUDE_DIR}")
 target_link_libraries(liggghts PRIVATE wetgran_laws "${LIGGGHTS_LIBRARY}" MPI::MPI_CXX)
 target_compile_options(liggghts PRIVATE -Wall -Wno-unused-variable -Wno-unused-but-set-variable -Wno-maybe-uninitialized)
+# The fused pair loop, compiled for this machine's vector units: without contraction into FMA
+# (-ffp-contract=off) every operation rounds as in LIGGGHTS' own loop, so the trajectory stays
+# the same to the bit (tests/decks/test_fused_loop.py); no errno from sqrt (-fno-math-errno).
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-march=native WETGRAN_HAS_MARCH_NATIVE)  # also for the cg kernel below
+set_source_files_properties(src-plugin/fused/register_fused_pairs.cpp PROPERTIES COMPILE_OPTIONS
+    "-ffp-contract=off;-fno-math-errno;$<$<BOOL:${WETGRAN_HAS_MARCH_NATIVE}>:-march=native>")
 install(TARGETS liggghts RUNTIME DESTINATION bin)
 
 # The interpreter that imports numpy, pandas and pytest: Debian's /usr/bin/python3 first
@@ -95,8 +102,6 @@ endif()
 pybind11_add_module(_cg_kernel postproc/kernel/cg_kernel.cpp)
 # Built where it runs (scripts/setup.sh on each machine), so it may use that machine's
 # instructions: inline floor/sqrt and FMA make it ~2x faster than the x86-64 baseline.
-include(CheckCXXCompilerFlag)
-check_cxx_compiler_flag(-march=native WETGRAN_HAS_MARCH_NATIVE)
 target_compile_options(_cg_kernel PRIVATE -O3 -fno-math-errno -Wall $<$<BOOL:${WETGRAN_HAS_MARCH_NATIVE}>:-march=native>)
 set_target_properties(_cg_kernel PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/postproc")
 

@@ -299,19 +299,15 @@ void FusedLinearPair<Access>::fusedPass(LAMMPS_NS::PairGran *pg, int eflag, int 
             const int types = itype * typeStride + jtype;
             double gamman = gammanTable[types];
             double gammat = gammatTable[types];
-            if (!absoluteDamping || HAS_COHESION) {
-                double mi = rmass ? rmass[i] : mass[itype];
-                double mj = rmass ? rmass[j] : mass[jtype];
+            // (The cohesion models fused here read no masses: sidata.mi, mj, meff stay unset.)
+            if (!absoluteDamping) {
+                const double mi = rmass ? rmass[i] : mass[itype];
+                const double mj = rmass ? rmass[j] : mass[jtype];
                 double meff = mi * mj / (mi + mj);
                 if (mask[i] & freezeBit) meff = mj;
                 if (mask[j] & freezeBit) meff = mi;
-                if (!absoluteDamping) {
-                    gamman = meff * gamman;
-                    gammat = meff * gammat;
-                }
-                sidata.mi = mi;
-                sidata.mj = mj;
-                sidata.meff = meff;
+                gamman = meff * gamman;
+                gammat = meff * gammat;
             }
             if (!tangentialDamping) gammat = 0.0;
 

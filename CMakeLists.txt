@@ -61,11 +61,12 @@ target_link_libraries(liggghts PRIVATE wetgran_laws "${LIGGGHTS_LIBRARY}" MPI::M
 target_compile_options(liggghts PRIVATE -Wall -Wno-unused-variable -Wno-unused-but-set-variable -Wno-maybe-uninitialized)
 # The fused pair loop, compiled for this machine's vector units: without contraction into FMA
 # (-ffp-contract=off) every operation rounds as in LIGGGHTS' own loop, so the trajectory stays
-# the same to the bit (tests/decks/test_fused_loop.py); no errno from sqrt (-fno-math-errno).
+# the same to the bit (tests/decks/test_fused_loop.py); no errno from sqrt (-fno-math-errno);
+# line tables (-g, no change to the code) so that `perf annotate -l` points at its source lines.
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag(-march=native WETGRAN_HAS_MARCH_NATIVE)  # also for the cg kernel below
 set_source_files_properties(src-plugin/fused/register_fused_pairs.cpp PROPERTIES COMPILE_OPTIONS
-    "-ffp-contract=off;-fno-math-errno;$<$<BOOL:${WETGRAN_HAS_MARCH_NATIVE}>:-march=native>")
+    "-ffp-contract=off;-fno-math-errno;-g;$<$<BOOL:${WETGRAN_HAS_MARCH_NATIVE}>:-march=native>")
 install(TARGETS liggghts RUNTIME DESTINATION bin)
 
 # The interpreter that imports numpy, pandas and pytest: Debian's /usr/bin/python3 first

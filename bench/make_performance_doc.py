@@ -88,6 +88,10 @@ STUDIES = [
      "45 degree sector, steady shear)", "series_throughput_ratios.csv", None, None),
     ("work_count", "19. The work counted: instructions per grain-step, dry against Willett (callgrind, paper cell, "
      "45 degree sector, steady shear)", "work_count.csv", None, None),
+    ("fused_loop_cost_demo", "20. The fused pair loop against LIGGGHTS' own (demo quarter, sheared from its "
+     "settled packing)", "fused_loop_cost_demo_ratios.csv", None, None),
+    ("fused_loop_cost_paper", "20b. The same in the paper cell's steady shear (45 degree sector, from restart "
+     "files)", "fused_loop_cost_paper_ratios.csv", None, None),
 ]
 
 

@@ -18,6 +18,7 @@
 #define WETGRAN_FUSED_LINEAR_PAIR_H
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "contact_models.h"
@@ -89,6 +90,13 @@ public:
     // LIGGGHTS' own settings parse, with one keyword more: fused_loop on/off.
     void settings(int nargs, char **args, LIGGGHTS::IContactHistorySetup *hsetup)
     {
+        for (int k = 0; k + 1 < nargs; ++k)
+            if (std::string(args[k]) == "fused_loop" && std::string(args[k + 1]) != "on"
+                && std::string(args[k + 1]) != "off") {
+                const std::string message = std::string("pair_style gran: fused_loop must be on or off (got '")
+                    + args[k + 1] + "')";
+                error->all(FLERR, message.c_str());
+            }
         ::Settings parsed(lmp);
         Access::model(generic_).registerSettings(parsed);
         parsed.registerOnOff("fused_loop", fused_, true);

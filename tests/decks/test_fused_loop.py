@@ -7,9 +7,11 @@ bytes, so the comparison can fail."""
 import filecmp
 import os
 import re
+import subprocess
 
 import pytest
 
+import run_cases
 from test_splitbottom import run_splitbottom
 
 ANNOUNCE = re.compile(r"pair_style gran model hooke/stiffness tangential history cohesion (\S+): (.*) \(doc/fused")
@@ -77,3 +79,17 @@ def test_a_different_trajectory_gives_other_bytes(liggghts, fills):
                         packing_dir=work / "packings1", restart_every=600)
     name = restart_files(outs["0.01"])[-1]
     assert not filecmp.cmp(os.path.join(outs["0.01"], name), os.path.join(outs["0.01000001"], name), shallow=False)
+
+
+def test_a_bad_fused_loop_value_is_refused(liggghts, tmp_path):
+    deck = tmp_path / "in.bad"
+    deck.write_text("include {}\nregion box block 0 1 0 1 0 1 units box\ncreate_box 1 box\n"
+                    "pair_style gran model hooke/stiffness tangential history fused_loop maybe\n"
+                    .format(run_cases.GRANULAR_SETUP))
+    proc = subprocess.run(["stdbuf", "-o0", liggghts, "-in", str(deck), "-log", "none"], cwd=str(tmp_path),
+                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, errors="replace",
+                          env=run_cases.mpi_env())
+    assert proc.returncode != 0
+    assert "fused_loop must be on or off (got 'maybe')" in proc.stdout
+    output = run_splitbottom(liggghts, tmp_path, check=False, scene="tiny", fused_loop=2)
+    assert "bad_input: fused_loop must be 0 or 1" in output

@@ -51,13 +51,7 @@ def main(argv=None):
     neighlist_cost.check_start_options(p, args)
     started = time.time()
     rows = neighlist_cost.run_rounds(args, VARIANTS, {"dry": args.dry, "willett": args.willett}, SAME)
-    frame = pd.DataFrame(rows).drop(columns=["last_dump"])
-    frame.to_csv(os.path.join(args.out, args.name + ".csv"), index=False)
-    per_round = ratios(frame)
-    per_round.to_csv(os.path.join(args.out, args.name + "_ratios.csv"), index=False, float_format="%.4g")
-    benchmeta.write_meta(args.out, args.name, started)
-    print(per_round.to_string(index=False))
-    print(per_round.groupby("nprocs").median(numeric_only=True).to_string())
+    neighlist_cost.write_results(args, rows, ratios, started)
 
 
 if __name__ == "__main__":

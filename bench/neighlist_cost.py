@@ -111,6 +111,18 @@ def run_rounds(args, variants, restarts, same_pairs):
     return rows
 
 
+def write_results(args, rows, ratios_of, started):
+    """NAME.csv (every run), NAME_ratios.csv (ratios_of(frame): per round) and NAME.meta.json in
+    args.out; prints the ratios and their medians per number of ranks."""
+    frame = pd.DataFrame(rows).drop(columns=["last_dump"])
+    frame.to_csv(os.path.join(args.out, args.name + ".csv"), index=False)
+    per_round = ratios_of(frame)
+    per_round.to_csv(os.path.join(args.out, args.name + "_ratios.csv"), index=False, float_format="%.4g")
+    benchmeta.write_meta(args.out, args.name, started)
+    print(per_round.to_string(index=False))
+    print(per_round.groupby("nprocs").median(numeric_only=True).to_string())
+
+
 def add_start_options(p):
     """Where the timed runs start, as run_rounds takes it."""
     p.add_argument("--packing", help="a settled packing of the scene (the deck's packing_dir/<scene>_sector<DEG>.data)")
@@ -143,13 +155,7 @@ def main(argv=None):
     started = time.time()
     rows = run_rounds(args, VARIANTS, {"dry": args.dry, "willett": args.willett},
                       [("willett_full_list", "willett_cut_list")])
-    frame = pd.DataFrame(rows).drop(columns=["last_dump"])
-    frame.to_csv(os.path.join(args.out, args.name + ".csv"), index=False)
-    per_round = ratios(frame)
-    per_round.to_csv(os.path.join(args.out, args.name + "_ratios.csv"), index=False, float_format="%.4g")
-    benchmeta.write_meta(args.out, args.name, started)
-    print(per_round.to_string(index=False))
-    print(per_round.groupby("nprocs").median(numeric_only=True).to_string())
+    write_results(args, rows, ratios, started)
 
 
 if __name__ == "__main__":

@@ -8,11 +8,15 @@ import filecmp
 import os
 import re
 import subprocess
+import sys
 
+import pandas as pd
 import pytest
 
 import run_cases
 from test_splitbottom import run_splitbottom
+
+sys.path.insert(0, os.path.join(run_cases.ROOT, "bench"))
 
 ANNOUNCE = re.compile(r"pair_style gran model hooke/stiffness tangential history cohesion (\S+): (.*) \(doc/fused")
 
@@ -93,3 +97,18 @@ def test_a_bad_fused_loop_value_is_refused(liggghts, tmp_path):
     assert "fused_loop must be on or off (got 'maybe')" in proc.stdout
     output = run_splitbottom(liggghts, tmp_path, check=False, scene="tiny", fused_loop=2)
     assert "bad_input: fused_loop must be 0 or 1" in output
+
+
+def test_the_benchmark_compares_both_loops_on_the_same_grains(liggghts, fills, tmp_path):
+    """bench/fused_loop_cost.py (study 20) on the tiny packing: one round on one rank."""
+    import fused_loop_cost
+    work, _ = fills
+    fused_loop_cost.main(["--scene", "tiny", "--packing", str(work / "packings1" / "tiny_sector0.data"),
+                          "--var", "sector", "0", "--steps", "300", "--rounds", "1", "--nprocs", "1",
+                          "--liggghts", liggghts, "--work", str(tmp_path / "work"), "--out", str(tmp_path),
+                          "--name", "fused"])
+    ratios = pd.read_csv(tmp_path / "fused_ratios.csv")
+    assert list(ratios["same_last_dumps"]) == [True]
+    assert (ratios[["dry_speed_up", "willett_speed_up", "willett_over_dry_fused"]] > 0.3).all(axis=None)
+    runs = pd.read_csv(tmp_path / "fused.csv")
+    assert sorted(runs["variant"]) == ["dry_fused", "dry_generic", "willett_fused", "willett_generic"]

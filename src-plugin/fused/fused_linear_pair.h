@@ -38,7 +38,7 @@
 namespace Wetgran {
 
 // The linear spring-dashpot and Coulomb slider's coefficients and switches, read from LIGGGHTS'
-// NormalModel<HOOKE_STIFFNESS> and TangentialModel<TANGENTIAL_HISTORY> (fused_access.h).
+// NormalModel<HOOKE_STIFFNESS> and TangentialModel<TANGENTIAL_HISTORY> (register_fused_pairs.cpp).
 struct LinearContactSetup {
     double **kn, **kt, **gamman, **gammat, **mu;
     bool tangentialDamping, absoluteDamping, limitForce;
@@ -46,7 +46,8 @@ struct LinearContactSetup {
     int shearOffset;      // of shearx, sheary, shearz in the contact history
 };
 
-// Per type pair, what the models compute from the tables per contact: k / nktv2p.
+// Per type pair (index a * (ntypes + 1) + b), flat: what the models compute from the tables per
+// contact, k / nktv2p, and the damping and friction coefficients.
 struct LinearTypeTables {
     int ntypes;
     std::vector<double> knScaled, ktScaled, gamman, gammat, mu;
@@ -67,7 +68,6 @@ struct LinearTypeTables {
                 mu[k] = setup.mu[a][b];
             }
     }
-    int index(int a, int b) const { return a * (ntypes + 1) + b; }
 };
 
 // Access: how to reach the sub-models of LIGGGHTS' generic style for one variant

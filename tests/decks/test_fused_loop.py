@@ -112,3 +112,39 @@ def test_the_benchmark_compares_both_loops_on_the_same_grains(liggghts, fills, t
     assert (ratios[["dry_speed_up", "willett_speed_up", "willett_over_dry_fused"]] > 0.3).all(axis=None)
     runs = pd.read_csv(tmp_path / "fused.csv")
     assert sorted(runs["variant"]) == ["dry_fused", "dry_generic", "willett_fused", "willett_generic"]
+
+
+HEATING_DECK = """include {setup}
+region box block -0.01 0.01 -0.01 0.01 -0.01 0.01 units box
+create_box 1 box
+neighbor 6e-4 bin
+fix p1 all property/global kn peratomtypepair 1 100
+fix p2 all property/global kt peratomtypepair 1 100
+fix p3 all property/global gamman peratomtypepair 1 1e-3
+fix p4 all property/global gammat peratomtypepair 1 1e-3
+fix p5 all property/global coefficientFriction peratomtypepair 1 0.5
+fix p6 all property/global liquidBridgeVolume peratomtypepair 1 42e-12
+fix p7 all property/global surfaceTension scalar 0.02
+fix p8 all property/global contactAngle peratomtype 20
+pair_style gran model hooke/stiffness tangential history cohesion willett/capillary heating_tangential_history on
+pair_coeff * *
+timestep 1e-6
+create_atoms 1 single 0 0 0 units box
+create_atoms 1 single 0 0 0.00199 units box
+set atom * diameter 0.002 density 2500
+fix nve all nve/sphere
+run 20
+"""
+
+
+def test_heat_tracking_runs_liggghts_loop(liggghts, tmp_path):
+    """A setting the fused loop does not do (here heating_tangential_history) runs LIGGGHTS' loop,
+    and the deck says so."""
+    deck = tmp_path / "in.heating"
+    deck.write_text(HEATING_DECK.format(setup=run_cases.GRANULAR_SETUP))
+    proc = subprocess.run(["stdbuf", "-o0", liggghts, "-in", str(deck), "-log", "none"], cwd=str(tmp_path),
+                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, errors="replace",
+                          env=run_cases.mpi_env())
+    assert proc.returncode == 0, proc.stdout[-2000:]
+    assert ANNOUNCE.search(proc.stdout).groups() == ("willett/capillary",
+                                                    "LIGGGHTS' own pair loop (energy or heat tracking is on)")

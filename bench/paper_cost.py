@@ -104,7 +104,9 @@ def run_row(out, work, shear_speed_csv, nprocs, label):
     stock, ours = floor_rate(shear_speed_csv, nprocs, info["model"])
     if info.get("model_params", {}).get("V_b", FLOOR_VB) != FLOOR_VB:
         stock = ours = np.nan  # study 8c measured the loop with 42 nl bridges only
-    return {"run": label, "model": info["model"],
+    # Which pair loop sheared (doc/fused_pair_loop.md; runs made before it had LIGGGHTS' only).
+    fused = any("the fused pair loop" in open(log, errors="replace").read() for log in run_logs(work))
+    return {"run": label, "model": info["model"], "pair_loop": "fused" if fused else "LIGGGHTS'",
             "dt_us": 1e6 * info["dt"], "t_c_over_dt": round(splitbottom_runs.contact_time(
                 info["density"], info["r_min"], info["kn"], info["gamma_n"]) / info["dt"], 2),
             "sector_deg": info.get("periodic_sector_deg", np.nan), "grains": grains, "shear_s": info["t_shear"], "shear_steps_planned": steps_total, "steps_done": done, "parts": len(parts),
@@ -121,9 +123,9 @@ def run_row(out, work, shear_speed_csv, nprocs, label):
 
 def figure(table, path):
     fig, ax = plt.subplots(figsize=(9, 2.2 + 1.1 * len(table)))
-    labels = ["{}\nt_c/{:.0f}, {:.0f} deg\n{:,} grains".format(os.path.basename(r["run"]).rsplit("_s", 1)[0],
-                                                           r["t_c_over_dt"], r["sector_deg"], int(r["grains"]))
-              for _, r in table.iterrows()]
+    labels = ["{}\nt_c/{:.0f}, {:.0f} deg\n{:,} grains, {} loop".format(
+        os.path.basename(r["run"]).rsplit("_s", 1)[0], r["t_c_over_dt"], r["sector_deg"], int(r["grains"]),
+        r.get("pair_loop") if isinstance(r.get("pair_loop"), str) else "LIGGGHTS'") for _, r in table.iterrows()]
     y = np.arange(len(table))
     fill = table["fill_min"].fillna(0)
     ax.barh(y, table["shear_min_at_fastest"], color="tab:blue", label="shear stage at its fastest part's rate")

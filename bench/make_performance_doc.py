@@ -84,6 +84,8 @@ STUDIES = [
      "same_physics_sector45_3seeds.csv", None, None),
     ("same_physics_sector45_3seeds_vs_dt50", "17d. The same against the quarter's run at t_c/50",
      "same_physics_sector45_3seeds_vs_dt50.csv", None, None),
+    ("same_physics_sector45_fused_vs_3seeds", "17e. This session's dry run of the sector (fused loop, seed "
+     "15485863 again) against the three seeds of 17c", "same_physics_sector45_fused_vs_3seeds.csv", None, None),
     ("series_throughput", "18. A series on two cores: one run on 2 ranks or two runs on 1 rank at once (paper cell, "
      "45 degree sector, steady shear)", "series_throughput_ratios.csv", None, None),
     ("work_count", "19. The work counted: instructions per grain-step, dry against Willett (callgrind, paper cell, "

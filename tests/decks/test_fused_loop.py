@@ -7,7 +7,6 @@ bytes, so the comparison can fail."""
 import filecmp
 import os
 import re
-import subprocess
 import sys
 
 import pandas as pd
@@ -90,9 +89,7 @@ def test_a_bad_fused_loop_value_is_refused(liggghts, tmp_path):
     deck.write_text("include {}\nregion box block 0 1 0 1 0 1 units box\ncreate_box 1 box\n"
                     "pair_style gran model hooke/stiffness tangential history fused_loop maybe\n"
                     .format(run_cases.GRANULAR_SETUP))
-    proc = subprocess.run(["stdbuf", "-o0", liggghts, "-in", str(deck), "-log", "none"], cwd=str(tmp_path),
-                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, errors="replace",
-                          env=run_cases.mpi_env())
+    proc = run_cases.run_deck(liggghts, str(deck), {}, str(tmp_path), check=False)
     assert proc.returncode != 0
     assert "fused_loop must be on or off (got 'maybe')" in proc.stdout
     output = run_splitbottom(liggghts, tmp_path, check=False, scene="tiny", fused_loop=2)
@@ -142,9 +139,7 @@ def test_heat_tracking_runs_liggghts_loop(liggghts, tmp_path):
     and the deck says so."""
     deck = tmp_path / "in.heating"
     deck.write_text(HEATING_DECK.format(setup=run_cases.GRANULAR_SETUP))
-    proc = subprocess.run(["stdbuf", "-o0", liggghts, "-in", str(deck), "-log", "none"], cwd=str(tmp_path),
-                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, errors="replace",
-                          env=run_cases.mpi_env())
+    proc = run_cases.run_deck(liggghts, str(deck), {}, str(tmp_path), check=False)
     assert proc.returncode == 0, proc.stdout[-2000:]
     assert ANNOUNCE.search(proc.stdout).groups() == ("willett/capillary",
                                                     "LIGGGHTS' own pair loop (energy or heat tracking is on)")

@@ -105,7 +105,11 @@ def run_row(out, work, shear_speed_csv, nprocs, label):
     if info.get("model_params", {}).get("V_b", FLOOR_VB) != FLOOR_VB:
         stock = ours = np.nan  # study 8c measured the loop with 42 nl bridges only
     # Which pair loop sheared (doc/fused_pair_loop.md; runs made before it had LIGGGHTS' only).
+    # Study 8c's floor rates predate it and came from an earlier VM: a fused run is compared with
+    # LIGGGHTS' loop side by side in study 20b instead, not against them.
     fused = any("the fused pair loop" in open(log, errors="replace").read() for log in run_logs(work))
+    if fused:
+        stock = ours = np.nan
     return {"run": label, "model": info["model"], "pair_loop": "fused" if fused else "LIGGGHTS'",
             "dt_us": 1e6 * info["dt"], "t_c_over_dt": round(splitbottom_runs.contact_time(
                 info["density"], info["r_min"], info["kn"], info["gamma_n"]) / info["dt"], 2),

@@ -110,8 +110,10 @@ public:
         if (formed && !formBridge(sidata, h)) return;
         const wetgran::laws::WillettBridge bridge = {h[1], h[2], h[3]};
         const double fn = wetgran::willettTouchingForce(sidata, bridge, formed, eventCorrection_, update->dt);
-        pullTouching(fn, sidata.contact_flags, sidata.Fn, sidata.en, sidata.is_wall, sidata.area_ratio, i_forces,
-                     j_forces);
+        if (sidata.contact_flags) *sidata.contact_flags |= CONTACT_COHESION_MODEL;
+
+        if (tangentialReduce_) sidata.Fn += fn;
+        wetgran::addNormalForce(fn, sidata.en, sidata.is_wall, sidata.area_ratio, i_forces, j_forces);
     }
 
     // Not touching: the bridge pulls with eq. 7 until the gap exceeds s_crit, then breaks. With
@@ -138,46 +140,9 @@ public:
             reachGuard_.check(lmp, kStyle, "rupture distance", bridge.sCrit, scdata, update->dt);
         }
         scdata.has_force_update = true;
-        pullOnGap(fn, r, scdata.delta, scdata.is_wall, scdata.area_ratio, i_forces, j_forces);
-    }
-
-    // Shortcuts for the fused pair loop (fused/fused_linear_pair.h), which calls them with its own
-    // variables instead of filling LIGGGHTS' SurfacesIntersectData: a pair whose bridge exists
-    // and keeps its branch of the law over the step, with the same operations as above. False
-    // leaves the pair untouched for surfacesIntersect / surfacesClose: a bridge to form, a contact
-    // begun or left in the step, a rupture. `gap` is r - (r_i + r_j) < 0.
-    bool fusedTouching(double *history, int *flags, double gap, double vn, double dt, const double *en, double &Fn,
-                       ForceData &i_forces, ForceData &j_forces)
-    {
-        const double *const h = &history[bridgeOffset_];
-        if (h[0] == 0.0 || (eventCorrection_ && wetgran::contactMayHaveBegun(gap, vn, dt))) return false;
-        pullTouching(-h[1], flags, Fn, en, false, 1.0, i_forces, j_forces);
-        return true;
-    }
-
-    // On the gap (rsq >= (r_i + r_j)^2); hasForce as SurfacesCloseData::has_force_update.
-    bool fusedGap(double *history, int *flags, double rsq, double radsum, const double *delta, const double *vi,
-                  const double *vj, double dt, ForceData &i_forces, ForceData &j_forces, bool &hasForce)
-    {
-        const double *const h = &history[bridgeOffset_];
-        hasForce = false;
-        if (h[0] == 0.0) {
-            if (flags) *flags &= ~CONTACT_COHESION_MODEL;
-            return true;
-        }
-        const wetgran::laws::WillettBridge bridge = {h[1], h[2], h[3]};
-        const double r = std::sqrt(rsq);
-        const double s = r - radsum;
-        double gapBefore;
-        if (s > bridge.sCrit
-            || (eventCorrection_ && wetgran::laws::previousGapNear(delta, vi, vj, dt, radsum, s, 0.0, gapBefore)))
-            return false;
-        const double fn = eventCorrection_ ? wetgran::laws::WillettOnGap{bridge}(s) : wetgran::laws::willettForce(bridge, s);
-        if (flags) *flags |= CONTACT_COHESION_MODEL;
-        reachGuard_.check(lmp, kStyle, "rupture distance", bridge.sCrit, vi, vj, radsum, dt);
-        hasForce = true;
-        pullOnGap(fn, r, delta, false, 1.0, i_forces, j_forces);
-        return true;
+        const double rinv = 1.0 / r;
+        const double en[3] = {scdata.delta[0] * rinv, scdata.delta[1] * rinv, scdata.delta[2] * rinv};
+        wetgran::addNormalForce(fn, en, scdata.is_wall, scdata.area_ratio, i_forces, j_forces);
     }
 
     inline void endSurfacesIntersect(SurfacesIntersectData &, ForceData &, ForceData &) {}
@@ -189,23 +154,6 @@ private:
     static constexpr const char *kCaller = "cohesion willett/capillary";
 
     double pairTheta(int itype, int jtype) const { return 0.5 * (theta_[itype] + theta_[jtype]); }
-
-    // The bridge's force fn along the normal of touching surfaces (and into Fn with
-    // tangential_reduce), or on the gap at centre distance r.
-    void pullTouching(double fn, int *flags, double &Fn, const double *en, bool isWall, double areaRatio,
-                      ForceData &i_forces, ForceData &j_forces)
-    {
-        if (flags) *flags |= CONTACT_COHESION_MODEL;
-        if (tangentialReduce_) Fn += fn;
-        wetgran::addNormalForce(fn, en, isWall, areaRatio, i_forces, j_forces);
-    }
-    static void pullOnGap(double fn, double r, const double *delta, bool isWall, double areaRatio,
-                          ForceData &i_forces, ForceData &j_forces)
-    {
-        const double rinv = 1.0 / r;
-        const double en[3] = {delta[0] * rinv, delta[1] * rinv, delta[2] * rinv};
-        wetgran::addNormalForce(fn, en, isWall, areaRatio, i_forces, j_forces);
-    }
 
     // Computes and caches the bridge constants; false (no bridge) for a dry pair (V_b = 0).
     bool formBridge(const SurfacesIntersectData &sidata, double *h)

@@ -194,20 +194,13 @@ public:
     void check(LAMMPS_NS::LAMMPS *lmp, const char *style, const char *rangeName, double range,
                const LIGGGHTS::ContactModels::SurfacesCloseData &data, double dt)
     {
-        check(lmp, style, rangeName, range, data.v_i, data.v_j, data.radsum, dt);
-    }
-
-    // The same from the velocities (vj null: a resting wall) and the radius sum.
-    void check(LAMMPS_NS::LAMMPS *lmp, const char *style, const char *rangeName, double range,
-               const double *vi, const double *vj, double radsum, double dt)
-    {
         if (warned_) return;
         double step2 = 0.0;
         for (int k = 0; k < 3; ++k) {
-            const double d = (vi[k] - (vj ? vj[k] : 0.0)) * dt;
+            const double d = (data.v_i[k] - (data.v_j ? data.v_j[k] : 0.0)) * dt;
             step2 += d * d;
         }
-        const double margin = (lmp->neighbor->contactDistanceFactor - 1.0) * radsum - range;
+        const double margin = (lmp->neighbor->contactDistanceFactor - 1.0) * data.radsum - range;
         if (step2 <= margin * margin) return;
         warned_ = true;
         const double step = std::sqrt(step2);
@@ -218,7 +211,7 @@ public:
                       "outside the contact distance and be missed (the bond then stays until the pair "
                       "leaves the neighbour list). Use a smaller time step, or 'neigh_modify "
                       "contact_distance_factor %g' or larger",
-                      style, step, margin, rangeName, range, 1.0 + 1.1 * (range + step) / radsum);
+                      style, step, margin, rangeName, range, 1.0 + 1.1 * (range + step) / data.radsum);
         if (lmp->screen) lmp->error->warning(FLERR, msg);
         else std::fprintf(stderr, "WARNING: %s\n", msg);
     }

@@ -22,21 +22,15 @@ inline double lawOverStep(const LIGGGHTS::ContactModels::SurfacesCloseData &data
     return phi < 0.0 ? after(gapNow) : laws::crossingForce(gapBefore, gapNow, phi, before, after);
 }
 
-// Whether a touching pair (gapNow <= 0) can have come into contact in the last step: only if its
-// overlap is below about |vn| dt (twice that covers the path's curvature), vn the normal relative
-// velocity that the surface model has already computed; a cheaper test than previousGapNear for
-// the many contacts that persist from step to step.
-inline bool contactMayHaveBegun(double gapNow, double vn, double dt)
-{
-    return !(gapNow * gapNow > 4.0 * vn * vn * dt * dt);
-}
-
-// lawOverStep for a touching pair (threshold: contact).
+// The same for a touching pair (threshold: contact). The surface model has already computed the
+// normal relative velocity vn: a contact can have begun in the last step only if its overlap is
+// below about |vn| dt (twice that covers the path's curvature), a cheaper test than the one
+// above for the many contacts that persist from step to step.
 template <typename Before, typename After>
 inline double lawOverStepInContact(const LIGGGHTS::ContactModels::SurfacesIntersectData &data, double gapNow,
                                    double dt, Before before, After after)
 {
-    if (!contactMayHaveBegun(gapNow, data.vn, dt)) return after(gapNow);
+    if (gapNow * gapNow > 4.0 * data.vn * data.vn * dt * dt) return after(gapNow);
     return lawOverStep(data, gapNow, 0.0, dt, before, after);
 }
 

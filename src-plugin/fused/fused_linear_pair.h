@@ -9,9 +9,7 @@
 // of LIGGGHTS' own ContactModel, which it wraps), and does the same floating-point operations in
 // the same order, so that trajectories are the same to the last bit (tests/decks/test_fused_loop.py);
 // it only skips the bookkeeping. Cohesion models (ours) are called through the data LIGGGHTS would
-// hand them, filled for the pairs they need it for: the Willett bridge computes its common cases
-// (a bridge that keeps its branch of the law over the step) from the loop's own variables
-// (NoCohesionShortcuts below).
+// hand them.
 //
 // Everything it does not do itself runs LIGGGHTS' own loop, in the same step: the energy and
 // heat-tracking settings, multicontact, rigid bodies, inserted streams, contact-force storage,
@@ -72,42 +70,6 @@ struct LinearTypeTables {
     }
 };
 
-// A cohesion model's shortcuts for this loop: its common cases computed from the loop's own
-// variables, without filling LIGGGHTS' SurfacesIntersectData (40 fields a pair). The default has
-// none: every pair gets that data. A model with shortcuts (CohesionModel<42>::fusedTouching and
-// ::fusedGap) must do there what its surfacesIntersect / surfacesClose would, in the same
-// floating-point operations, and return false for the cases it leaves to those; its
-// endSurfacesIntersect must not need the data.
-template <typename Cohesion>
-struct NoCohesionShortcuts {
-    typedef LIGGGHTS::ContactModels::ForceData ForceData;
-    static bool touching(Cohesion &, double *, int *, double, double, double, const double *, double &, ForceData &,
-                         ForceData &)
-    {
-        return false;
-    }
-    static bool gap(Cohesion &, double *, int *, double, double, const double *, const double *, const double *,
-                    double, ForceData &, ForceData &, bool &)
-    {
-        return false;
-    }
-};
-template <typename Cohesion>
-struct ModelCohesionShortcuts {
-    typedef LIGGGHTS::ContactModels::ForceData ForceData;
-    static bool touching(Cohesion &model, double *history, int *flags, double gap, double vn, double dt,
-                         const double *en, double &Fn, ForceData &iForces, ForceData &jForces)
-    {
-        return model.fusedTouching(history, flags, gap, vn, dt, en, Fn, iForces, jForces);
-    }
-    static bool gap(Cohesion &model, double *history, int *flags, double rsq, double radsum, const double *delta,
-                    const double *vi, const double *vj, double dt, ForceData &iForces, ForceData &jForces,
-                    bool &hasForce)
-    {
-        return model.fusedGap(history, flags, rsq, radsum, delta, vi, vj, dt, iForces, jForces, hasForce);
-    }
-};
-
 // Access: how to reach the sub-models of LIGGGHTS' generic style for one variant
 // (register_fused_pairs.cpp). Access::Generic is PairStyles::Granular<ContactModel<Style> >, which
 // owns the sub-models and is the fallback; Access::model(), ::cohesion() and ::setup() read it.
@@ -118,7 +80,6 @@ public:
     typedef LIGGGHTS::ContactModels::ForceData ForceData;
     typedef typename Access::Generic Generic;
     typedef typename Access::Cohesion CohesionModel;
-    typedef typename Access::Shortcuts Shortcuts;
     static const bool HAS_COHESION = Access::HAS_COHESION;
 
     FusedLinearPair(LAMMPS_NS::LAMMPS *lmp, LAMMPS_NS::PairGran *parent, int64_t hash)
@@ -214,29 +175,6 @@ private:
 
     void fusedPass(LAMMPS_NS::PairGran *pg, int eflag, int vflag);
 
-    // What LIGGGHTS hands a cohesion model of a pair, as its loop fills it: only for the pairs
-    // that the model's shortcuts leave to surfacesIntersect / surfacesClose.
-    static void fillCloseData(SurfacesIntersectData &sidata, int i, int j, double radi, double radj, double radsum,
-                              double rsq, const double *delta, int *flags, double *history, double **v, int itype,
-                              int jtype)
-    {
-        sidata.i = i;
-        sidata.j = j;
-        sidata.radi = radi;
-        sidata.radj = radj;
-        sidata.radsum = radsum;
-        sidata.rsq = rsq;
-        sidata.delta[0] = delta[0];
-        sidata.delta[1] = delta[1];
-        sidata.delta[2] = delta[2];
-        sidata.contact_flags = flags;
-        sidata.contact_history = history;
-        sidata.v_i = v[i];
-        sidata.v_j = v[j];
-        sidata.itype = itype;
-        sidata.jtype = jtype;
-    }
-
     Generic generic_;
     bool fused_;
     bool announced_;
@@ -325,6 +263,23 @@ void FusedLinearPair<Access>::fusedPass(LAMMPS_NS::PairGran *pg, int eflag, int 
             const int jtype = type[j];
             int *const flags = flagsOfI ? &flagsOfI[jj] : NULL;
             double *const history = historyOfI ? &historyOfI[dnum * jj] : NULL;
+            if (HAS_COHESION) {
+                sidata.i = i;
+                sidata.j = j;
+                sidata.radi = radi;
+                sidata.radj = radj;
+                sidata.radsum = radsum;
+                sidata.rsq = rsq;
+                sidata.delta[0] = delta[0];
+                sidata.delta[1] = delta[1];
+                sidata.delta[2] = delta[2];
+                sidata.contact_flags = flags;
+                sidata.contact_history = history;
+                sidata.v_i = v[i];
+                sidata.v_j = v[j];
+                sidata.itype = itype;
+                sidata.jtype = jtype;
+            }
 
             if (!touching) {
                 // On the gap within the contact distance: normal, cohesion and tangential models'
@@ -332,15 +287,8 @@ void FusedLinearPair<Access>::fusedPass(LAMMPS_NS::PairGran *pg, int eflag, int 
                 iForces.reset();
                 jForces.reset();
                 if (flags) *flags |= CONTACT_NORMAL_MODEL;
-                bool hasForce = false;
-                if (HAS_COHESION
-                    && !(history && Shortcuts::gap(cohesion, history, flags, rsq, radsum, delta, v[i], v[j], dt,
-                                                   iForces, jForces, hasForce))) {
-                    fillCloseData(sidata, i, j, radi, radj, radsum, rsq, delta, flags, history, v, itype, jtype);
-                    sidata.has_force_update = false;
-                    cohesion.surfacesClose(sidata, iForces, jForces);
-                    hasForce = sidata.has_force_update;
-                }
+                sidata.has_force_update = false;
+                if (HAS_COHESION) cohesion.surfacesClose(sidata, iForces, jForces);
                 if (flags) *flags &= ~CONTACT_TANGENTIAL_MODEL;
                 if (history) {
                     double *const shear = &history[shearOffset];
@@ -348,7 +296,7 @@ void FusedLinearPair<Access>::fusedPass(LAMMPS_NS::PairGran *pg, int eflag, int 
                     shear[1] = 0.0;
                     shear[2] = 0.0;
                 }
-                if (hasForce) applyPair(pg, i, j, nlocal, newtonPair, delta, iForces, jForces);
+                if (HAS_COHESION && sidata.has_force_update) applyPair(pg, i, j, nlocal, newtonPair, delta, iForces, jForces);
                 continue;
             }
 
@@ -407,10 +355,7 @@ void FusedLinearPair<Access>::fusedPass(LAMMPS_NS::PairGran *pg, int eflag, int 
             jForces.delta_F[1] += -iForces.delta_F[1];
             jForces.delta_F[2] += -iForces.delta_F[2];
 
-            if (HAS_COHESION
-                && !(history && Shortcuts::touching(cohesion, history, flags, r - radsum, vn, dt, en, Fn, iForces,
-                                                    jForces))) {
-                fillCloseData(sidata, i, j, radi, radj, radsum, rsq, delta, flags, history, v, itype, jtype);
+            if (HAS_COHESION) {
                 sidata.r = r;
                 sidata.rinv = rinv;
                 sidata.en[0] = en[0];

@@ -14,16 +14,6 @@ using namespace LIGGGHTS::ContactModels;
 typedef NormalModel<HOOKE_STIFFNESS> LinearNormal;
 typedef TangentialModel<TANGENTIAL_HISTORY> HistoryTangential;
 
-// Our Willett bridge has shortcuts for the fused loop; linear/irreversible gets LIGGGHTS' data.
-template <int COHESION>
-struct ShortcutsOf {
-    typedef Wetgran::NoCohesionShortcuts<CohesionModel<COHESION> > Type;
-};
-template <>
-struct ShortcutsOf<COHESION_WILLETT_CAPILLARY> {
-    typedef Wetgran::ModelCohesionShortcuts<CohesionModel<COHESION_WILLETT_CAPILLARY> > Type;
-};
-
 template <int COHESION>
 struct Variant {
     static const char *cohesionName();
@@ -31,7 +21,6 @@ struct Variant {
     typedef ContactModel<Style> Model;
     typedef LIGGGHTS::PairStyles::Granular<Model> Generic;
     typedef CohesionModel<COHESION> Cohesion;
-    typedef typename ShortcutsOf<COHESION>::Type Shortcuts;
 };
 
 typedef Variant<COHESION_OFF> Dry;
@@ -88,7 +77,6 @@ template <typename V, typename ModelTag, typename NormalTag, typename Tangential
 struct Access {
     typedef typename V::Generic Generic;
     typedef typename V::Cohesion Cohesion;
-    typedef typename V::Shortcuts Shortcuts;
     static const bool HAS_COHESION = V::Style::COHESION != COHESION_OFF;
     static const char *cohesionName() { return V::cohesionName(); }
 

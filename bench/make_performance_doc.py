@@ -94,6 +94,11 @@ STUDIES = [
      "settled packing)", "fused_loop_cost_demo_ratios.csv", None, None),
     ("fused_loop_cost_paper", "20b. The same in the paper cell's steady shear (45 degree sector, from restart "
      "files)", "fused_loop_cost_paper_ratios.csv", None, None),
+    ("build_cost_willett_shortcuts", "21. A change that cut Willett's instructions by 8%, timed build against "
+     "build (paper cell, 45 degree sector, steady shear, 2 ranks): not kept", "build_cost_willett_shortcuts_ratios.csv",
+     None, None),
+    ("build_cost_willett_shortcuts_1rank", "21b. The same on 1 rank", "build_cost_willett_shortcuts_1rank_ratios.csv",
+     None, None),
 ]
 
 

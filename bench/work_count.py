@@ -13,6 +13,11 @@ paper cell's 45 degree sector (18,680 grains) takes ~3 minutes per 1,000 steps u
 
     /usr/bin/python3 bench/work_count.py --dry R --willett R --var sector 45 --steps 2000
 
+valgrind (3.19) cannot run the AVX-512 code of a `-march=native` build (the default on this
+machine: SIGILL in the fused pair loop): count with a build configured without it, e.g.
+`cmake -S . -B /var/tmp/wetgran/build_cg -DWETGRAN_HAS_MARCH_NATIVE=OFF` and
+`--liggghts /var/tmp/wetgran/build_cg/liggghts`.
+
 Writes bench/results/NAME.csv (per variant: instructions per grain-step without the window's
 dump, and by what they are for) and NAME.meta.json (NAME default work_count).
 """

@@ -63,16 +63,18 @@ def ratios(frame):
     return pd.DataFrame(rows)
 
 
-def timed_run(args, name, model, deck_vars, nprocs, restart):
-    """One timed run of a variant: from the packing (restart None) or resumed from `restart`."""
+def timed_run(args, name, model, deck_vars, nprocs, restart, liggghts=None):
+    """One timed run of a variant: from the packing (restart None) or resumed from `restart`;
+    with `liggghts` (default args.liggghts)."""
+    liggghts = os.path.abspath(liggghts or args.liggghts)
     work = os.path.join(args.work, "{}_{}".format(name, nprocs))
     model_vars = dict(paper.BY_NAME["willett_42nl"].variables if model == "willett" else {}, **deck_vars)
     if restart:
-        row = balance_cost.resume(os.path.abspath(args.liggghts), restart, args.scene, args.steps, "yes", work, model,
+        row = balance_cost.resume(liggghts, restart, args.scene, args.steps, "yes", work, model,
                                   dict(model_vars, **args.deck_vars), nprocs)
     else:
         t_shear = args.steps * 6 / 5 * shear_speed.deck_dt()  # the timed part: up to the first output at 5/6
-        (seconds, steps, grains), _ = shear_speed.deck(os.path.abspath(args.liggghts), os.path.abspath(args.packing),
+        (seconds, steps, grains), _ = shear_speed.deck(liggghts, os.path.abspath(args.packing),
                                                        t_shear, nprocs, model, args.scene, work=work,
                                                        **dict(model_vars, **args.deck_vars))
         row = dict(model=model, nprocs=nprocs, steps=steps, grains=grains, seconds=seconds,

@@ -5,6 +5,7 @@ import contextlib
 import json
 import os
 import platform
+import shlex
 import signal
 import subprocess
 import sys
@@ -39,8 +40,9 @@ def add_run_options(parser, root, work, name):
 
 
 def write_meta(out_dir, name, started):
+    command = [os.path.relpath(sys.argv[0])] + sys.argv[1:]
     meta = {"name": name, "date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
-            "command": "/usr/bin/python3 " + " ".join([os.path.relpath(sys.argv[0])] + sys.argv[1:]),
+            "command": "/usr/bin/python3 " + " ".join(shlex.quote(a) for a in command),
             "wall_s": round(time.time() - started, 1), "machine": machine()}
     with open(os.path.join(out_dir, name + ".meta.json"), "w") as f:
         json.dump(meta, f, indent=1)

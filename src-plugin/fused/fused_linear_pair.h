@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "contact_models.h"
+#include "fused/contact_block.h"
 // The packaged fix_insert_stream_predefined.h (a premium stub that pair_gran_base.h includes)
 // derives from FixInsertStream without including its header.
 #include "fix_insert_stream.h"
@@ -85,6 +86,7 @@ public:
     FusedLinearPair(LAMMPS_NS::LAMMPS *lmp, LAMMPS_NS::PairGran *parent, int64_t hash)
         : LAMMPS_NS::Pointers(lmp), generic_(lmp, parent, hash), fused_(true), announced_(false), setup_(), maxType_(0)
     {
+        block_.n = 0;
     }
 
     // LIGGGHTS' own settings parse, with one keyword more: fused_loop on/off.
@@ -175,7 +177,47 @@ private:
 
     void fusedPass(LAMMPS_NS::PairGran *pg, int eflag, int vflag);
 
+    // The dry contacts of a pass go through a ContactBlock (contact_block.h): computed for the
+    // block at once, then added to the grains in the list's order.
+    void flushBlock(LAMMPS_NS::PairGran *pg, ContactBlock &block, int nlocal, int newtonPair, double dt,
+                    bool updateHistory, bool limitForce)
+    {
+        if (block.n == 0) return;
+        if (updateHistory) {
+            if (limitForce) linearContacts<true, true>(block, dt);
+            else linearContacts<true, false>(block, dt);
+        } else {
+            if (limitForce) linearContacts<false, true>(block, dt);
+            else linearContacts<false, false>(block, dt);
+        }
+        ForceData iForces, jForces;
+        for (int p = 0; p < block.n; ++p) {
+            if (block.flags[p]) *block.flags[p] |= LIGGGHTS::ContactModels::CONTACT_NORMAL_MODEL
+                                                  | LIGGGHTS::ContactModels::CONTACT_TANGENTIAL_MODEL;
+            double *const shear = block.shear[p];
+            shear[0] = block.sh0[p];
+            shear[1] = block.sh1[p];
+            shear[2] = block.sh2[p];
+            iForces.delta_F[0] = block.fi0[p];
+            iForces.delta_F[1] = block.fi1[p];
+            iForces.delta_F[2] = block.fi2[p];
+            iForces.delta_torque[0] = block.ti0[p];
+            iForces.delta_torque[1] = block.ti1[p];
+            iForces.delta_torque[2] = block.ti2[p];
+            jForces.delta_F[0] = block.fj0[p];
+            jForces.delta_F[1] = block.fj1[p];
+            jForces.delta_F[2] = block.fj2[p];
+            jForces.delta_torque[0] = block.tj0[p];
+            jForces.delta_torque[1] = block.tj1[p];
+            jForces.delta_torque[2] = block.tj2[p];
+            const double delta[3] = {block.d0[p], block.d1[p], block.d2[p]};
+            applyPair(pg, block.i[p], block.j[p], nlocal, newtonPair, delta, iForces, jForces);
+        }
+        block.n = 0;
+    }
+
     Generic generic_;
+    ContactBlock block_;
     bool fused_;
     bool announced_;
     LinearContactSetup setup_;
@@ -297,6 +339,56 @@ void FusedLinearPair<Access>::fusedPass(LAMMPS_NS::PairGran *pg, int eflag, int 
                     shear[2] = 0.0;
                 }
                 if (HAS_COHESION && sidata.has_force_update) applyPair(pg, i, j, nlocal, newtonPair, delta, iForces, jForces);
+                continue;
+            }
+
+            if (!HAS_COHESION) {
+                // Dry: into the block, with the damping coefficients as below.
+                ContactBlock &b = block_;
+                const int p = b.n;
+                const int types = itype * typeStride + jtype;
+                double gamman = gammanTable[types];
+                double gammat = gammatTable[types];
+                if (!absoluteDamping) {
+                    const double mi = rmass ? rmass[i] : mass[itype];
+                    const double mj = rmass ? rmass[j] : mass[jtype];
+                    double meff = mi * mj / (mi + mj);
+                    if (mask[i] & freezeBit) meff = mj;
+                    if (mask[j] & freezeBit) meff = mi;
+                    gamman = meff * gamman;
+                    gammat = meff * gammat;
+                }
+                if (!tangentialDamping) gammat = 0.0;
+                b.d0[p] = delta[0];
+                b.d1[p] = delta[1];
+                b.d2[p] = delta[2];
+                b.rsq[p] = rsq;
+                b.radi[p] = radi;
+                b.radj[p] = radj;
+                b.radsum[p] = radsum;
+                b.vr1[p] = v[i][0] - v[j][0];
+                b.vr2[p] = v[i][1] - v[j][1];
+                b.vr3[p] = v[i][2] - v[j][2];
+                b.wi0[p] = omega[i][0];
+                b.wi1[p] = omega[i][1];
+                b.wi2[p] = omega[i][2];
+                b.wj0[p] = omega[j][0];
+                b.wj1[p] = omega[j][1];
+                b.wj2[p] = omega[j][2];
+                b.kn[p] = knTable[types];
+                b.kt[p] = ktTable[types];
+                b.gamman[p] = gamman;
+                b.gammat[p] = gammat;
+                b.mu[p] = muTable[types];
+                double *const shear = &history[shearOffset];
+                b.sh0[p] = shear[0];
+                b.sh1[p] = shear[1];
+                b.sh2[p] = shear[2];
+                b.shear[p] = shear;
+                b.flags[p] = flags;
+                b.i[p] = i;
+                b.j[p] = j;
+                if (++b.n == ContactBlock::kSize) flushBlock(pg, b, nlocal, newtonPair, dt, updateHistory, limitForce);
                 continue;
             }
 
@@ -442,6 +534,7 @@ void FusedLinearPair<Access>::fusedPass(LAMMPS_NS::PairGran *pg, int eflag, int 
         }
     }
 
+    if (!HAS_COHESION) flushBlock(pg, block_, nlocal, newtonPair, dt, updateHistory, limitForce);
     if (HAS_COHESION) cohesion.endPass(sidata, iForces, jForces);
 }
 

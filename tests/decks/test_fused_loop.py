@@ -62,11 +62,13 @@ def test_the_shear_is_the_same_to_the_last_bit(liggghts, fills, model, cohesion)
     same_files(outs[1], outs[0], names + ["particles.1236.dump", "contacts.1236.dump"])
 
 
-def test_two_ranks_in_a_sector_are_the_same_to_the_last_bit(liggghts, tmp_path):
+@pytest.mark.parametrize("model", ["dry", "willett"])
+def test_two_ranks_in_a_sector_are_the_same_to_the_last_bit(liggghts, tmp_path, model):
+    """Dry runs its contacts in blocks (fused/contact_block.h), Willett pair by pair: both keep the bits."""
     outs = {}
     for loop in (1, 0):
-        outs[loop] = str(tmp_path / "willett_{}".format(loop))
-        run_splitbottom(liggghts, tmp_path, nprocs=2, scene="tiny", model="willett", sector=90, out=outs[loop],
+        outs[loop] = str(tmp_path / "{}_{}".format(model, loop))
+        run_splitbottom(liggghts, tmp_path, nprocs=2, scene="tiny", model=model, sector=90, out=outs[loop],
                         packing_dir=tmp_path / "packings{}".format(loop), restart_every=600, fused_loop=loop)
     same_files(str(tmp_path / "packings1"), str(tmp_path / "packings0"), ["tiny_sector90.data"])
     same_files(outs[1], outs[0], restart_files(outs[1]))

@@ -99,6 +99,8 @@ STUDIES = [
      None, None),
     ("build_cost_willett_shortcuts_1rank", "21b. The same on 1 rank", "build_cost_willett_shortcuts_1rank_ratios.csv",
      None, None),
+    ("build_cost_contact_block", "22. The dry contacts in SIMD blocks against the per-pair fused loop (paper cell, "
+     "45 degree sector, steady shear, 2 and 1 ranks)", "build_cost_contact_block_ratios.csv", None, None),
 ]
 
 

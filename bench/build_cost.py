@@ -24,6 +24,8 @@ import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "bench"))
+import pandas as pd  # noqa: E402
+
 import benchmeta  # noqa: E402
 import neighlist_cost  # noqa: E402
 import paper  # noqa: E402
@@ -50,6 +52,9 @@ def run_round(args, k, nprocs, restarts):
     """Every build and model once, in an order rotated with k."""
     variants = [(build, model) for model in MODELS for build in BUILDS]
     done = {}
+    if args.core is not None:
+        # Children inherit the affinity (the 1-rank runs are not under mpirun).
+        os.sched_setaffinity(0, {args.core})
     for build, model in variants[k % len(variants):] + variants[:k % len(variants)]:
         model_vars = dict(paper.BY_NAME["willett_42nl"].variables) if model == "willett" else {}
         row = neighlist_cost.timed_run(args, "{}_{}".format(build, model), model, model_vars, nprocs,
@@ -69,11 +74,16 @@ def main(argv=None):
     p.add_argument("--a", required=True, help="LIGGGHTS executable of build A (the reference)")
     p.add_argument("--b", required=True, help="LIGGGHTS executable of build B (the change)")
     neighlist_cost.add_start_options(p)
+    p.add_argument("--core", type=int,
+                   help="pin every run to this core (1 rank; with many short rounds, compare the "
+                        "fastest runs: see bench/notes/build_cost_willett_blocks.md)")
     p.add_argument("--work", default=os.path.join(ROOT, "runs", "bench_build_cost"))
     p.add_argument("--name", default="build_cost")
     p.add_argument("--out", default=os.path.join(ROOT, "bench", "results"))
     args = p.parse_args(argv)
     neighlist_cost.check_start_options(p, args)
+    if args.core is not None:
+        args.nprocs = [1]
     for exe in (args.a, args.b):
         if not os.access(exe, os.X_OK):
             p.error("not an executable: {}".format(exe))
@@ -86,6 +96,18 @@ def main(argv=None):
             for nprocs in args.nprocs:
                 rows += run_round(args, k, nprocs, restarts)
     neighlist_cost.write_results(args, rows, ratios, started)
+    print_fastest(rows)
+
+
+def print_fastest(rows):
+    """The fastest run of each build and model and their ratios: on a VM whose speed jumps
+    between runs (by 2.4x here, for minutes at a time), the fastest of many short runs is the
+    least disturbed estimate of each build's cost."""
+    frame = pd.DataFrame(rows)
+    fastest = frame.groupby(["nprocs", "model", "build"])["seconds"].min().unstack("build")
+    fastest["speed_up_b_over_a"] = fastest["a"] / fastest["b"]
+    print("fastest runs (s):")
+    print(fastest.to_string(float_format="%.4g"))
 
 
 if __name__ == "__main__":

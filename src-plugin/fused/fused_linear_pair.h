@@ -87,6 +87,8 @@ public:
         : LAMMPS_NS::Pointers(lmp), generic_(lmp, parent, hash), fused_(true), announced_(false), setup_(), maxType_(0)
     {
         block_.n = 0;
+        gap_.n = 0;
+        order_.n = 0;
     }
 
     // LIGGGHTS' own settings parse, with one keyword more: fused_loop on/off.
@@ -177,47 +179,109 @@ private:
 
     void fusedPass(LAMMPS_NS::PairGran *pg, int eflag, int vflag);
 
-    // The dry contacts of a pass go through a ContactBlock (contact_block.h): computed for the
-    // block at once, then added to the grains in the list's order.
-    void flushBlock(LAMMPS_NS::PairGran *pg, ContactBlock &block, int nlocal, int newtonPair, double dt,
+    // The touching pairs of a pass go through a ContactBlock (contact_block.h): their surface,
+    // normal and tangential models computed for the block at once (with a cohesion model pair by
+    // pair between the normal and the tangential lanes), then added to the grains, with the gap
+    // pairs' cohesion forces, in the list's order.
+    void flushBlock(LAMMPS_NS::PairGran *pg, SurfacesIntersectData &sidata, int nlocal, int newtonPair, double dt,
                     bool updateHistory, bool limitForce)
     {
-        if (block.n == 0) return;
-        if (updateHistory) {
-            if (limitForce) linearContacts<true, true>(block, dt);
-            else linearContacts<true, false>(block, dt);
+        ContactBlock &block = block_;
+        if (!HAS_COHESION) {
+            if (updateHistory) {
+                if (limitForce) linearContacts<true, true>(block, dt);
+                else linearContacts<true, false>(block, dt);
+            } else {
+                if (limitForce) linearContacts<false, true>(block, dt);
+                else linearContacts<false, false>(block, dt);
+            }
         } else {
-            if (limitForce) linearContacts<false, true>(block, dt);
-            else linearContacts<false, false>(block, dt);
+            if (limitForce) normalContacts<true>(block);
+            else normalContacts<false>(block);
+            for (int p = 0; p < block.n; ++p) cohesionOfPair(sidata, p);
+            if (updateHistory) tangentialContacts<true>(block, dt);
+            else tangentialContacts<false>(block, dt);
         }
         ForceData iForces, jForces;
-        for (int p = 0; p < block.n; ++p) {
-            if (block.flags[p]) *block.flags[p] |= LIGGGHTS::ContactModels::CONTACT_NORMAL_MODEL
-                                                  | LIGGGHTS::ContactModels::CONTACT_TANGENTIAL_MODEL;
+        // (Without cohesion there are no gap forces, and the order is the block's.)
+        const int entries = HAS_COHESION ? order_.n : block.n;
+        for (int m = 0; m < entries; ++m) {
+            const int p = HAS_COHESION ? order_.entry[m] : m;
+            if (p < 0) {
+                const int g = ~p;
+                applyPair(pg, gap_.i[g], gap_.j[g], nlocal, newtonPair, gap_.delta[g], gap_.iForces[g], gap_.jForces[g]);
+                continue;
+            }
+            if (block.flags[p]) *block.flags[p] |= LIGGGHTS::ContactModels::CONTACT_TANGENTIAL_MODEL;
             double *const shear = block.shear[p];
             shear[0] = block.sh0[p];
             shear[1] = block.sh1[p];
             shear[2] = block.sh2[p];
-            iForces.delta_F[0] = block.fi0[p];
-            iForces.delta_F[1] = block.fi1[p];
-            iForces.delta_F[2] = block.fi2[p];
-            iForces.delta_torque[0] = block.ti0[p];
-            iForces.delta_torque[1] = block.ti1[p];
-            iForces.delta_torque[2] = block.ti2[p];
-            jForces.delta_F[0] = block.fj0[p];
-            jForces.delta_F[1] = block.fj1[p];
-            jForces.delta_F[2] = block.fj2[p];
-            jForces.delta_torque[0] = block.tj0[p];
-            jForces.delta_torque[1] = block.tj1[p];
-            jForces.delta_torque[2] = block.tj2[p];
+            block.forcesOf(p, iForces, jForces);
             const double delta[3] = {block.d0[p], block.d1[p], block.d2[p]};
             applyPair(pg, block.i[p], block.j[p], nlocal, newtonPair, delta, iForces, jForces);
         }
         block.n = 0;
+        gap_.n = 0;
+        order_.n = 0;
+    }
+
+    // The cohesion model of the block's touching pair p, handed the record LIGGGHTS' loop fills
+    // between its normal and tangential models. (The models fused here, register_fused_pairs.cpp,
+    // do nothing in endSurfacesIntersect, which this loop does not call.)
+    void cohesionOfPair(SurfacesIntersectData &sidata, int p)
+    {
+        ContactBlock &b = block_;
+        const int i = b.i[p], j = b.j[p];
+        sidata.i = i;
+        sidata.j = j;
+        sidata.radi = b.radi[p];
+        sidata.radj = b.radj[p];
+        sidata.radsum = b.radsum[p];
+        sidata.rsq = b.rsq[p];
+        sidata.delta[0] = b.d0[p];
+        sidata.delta[1] = b.d1[p];
+        sidata.delta[2] = b.d2[p];
+        sidata.contact_flags = b.flags[p];
+        sidata.contact_history = b.history[p];
+        sidata.v_i = atom->v[i];
+        sidata.v_j = atom->v[j];
+        sidata.itype = b.itype[p];
+        sidata.jtype = b.jtype[p];
+        sidata.r = b.r[p];
+        sidata.rinv = b.rinv[p];
+        sidata.en[0] = b.en0[p];
+        sidata.en[1] = b.en1[p];
+        sidata.en[2] = b.en2[p];
+        sidata.omega_i = atom->omega[i];
+        sidata.omega_j = atom->omega[j];
+        sidata.vn = b.vn[p];
+        sidata.deltan = b.deltan[p];
+        sidata.cri = b.cri[p];
+        sidata.crj = b.crj[p];
+        sidata.wr1 = b.wr1[p];
+        sidata.wr2 = b.wr2[p];
+        sidata.wr3 = b.wr3[p];
+        sidata.vtr1 = b.vtr1[p];
+        sidata.vtr2 = b.vtr2[p];
+        sidata.vtr3 = b.vtr3[p];
+        sidata.P_diss = 0.0;
+        sidata.Fn = b.Fn[p];
+        sidata.kn = b.kn[p];
+        sidata.kt = b.kt[p];
+        sidata.gamman = b.gamman[p];
+        sidata.gammat = b.gammat[p];
+        ForceData iForces, jForces;
+        b.forcesOf(p, iForces, jForces);
+        Access::cohesion(generic_).surfacesIntersect(sidata, iForces, jForces);
+        b.setForces(p, iForces, jForces);
+        b.Fn[p] = sidata.Fn;  // a cohesion model may add to it (tangential_reduce)
     }
 
     Generic generic_;
     ContactBlock block_;
+    GapForces gap_;
+    PairOrder order_;
     bool fused_;
     bool announced_;
     LinearContactSetup setup_;
@@ -305,27 +369,27 @@ void FusedLinearPair<Access>::fusedPass(LAMMPS_NS::PairGran *pg, int eflag, int 
             const int jtype = type[j];
             int *const flags = flagsOfI ? &flagsOfI[jj] : NULL;
             double *const history = historyOfI ? &historyOfI[dnum * jj] : NULL;
-            if (HAS_COHESION) {
-                sidata.i = i;
-                sidata.j = j;
-                sidata.radi = radi;
-                sidata.radj = radj;
-                sidata.radsum = radsum;
-                sidata.rsq = rsq;
-                sidata.delta[0] = delta[0];
-                sidata.delta[1] = delta[1];
-                sidata.delta[2] = delta[2];
-                sidata.contact_flags = flags;
-                sidata.contact_history = history;
-                sidata.v_i = v[i];
-                sidata.v_j = v[j];
-                sidata.itype = itype;
-                sidata.jtype = jtype;
-            }
-
             if (!touching) {
                 // On the gap within the contact distance: normal, cohesion and tangential models'
-                // surfacesClose (only a cohesion model applies a force here).
+                // surfacesClose (only a cohesion model applies a force here; it is applied with
+                // the block, in the list's order).
+                if (HAS_COHESION) {
+                    sidata.i = i;
+                    sidata.j = j;
+                    sidata.radi = radi;
+                    sidata.radj = radj;
+                    sidata.radsum = radsum;
+                    sidata.rsq = rsq;
+                    sidata.delta[0] = delta[0];
+                    sidata.delta[1] = delta[1];
+                    sidata.delta[2] = delta[2];
+                    sidata.contact_flags = flags;
+                    sidata.contact_history = history;
+                    sidata.v_i = v[i];
+                    sidata.v_j = v[j];
+                    sidata.itype = itype;
+                    sidata.jtype = jtype;
+                }
                 iForces.reset();
                 jForces.reset();
                 if (flags) *flags |= CONTACT_NORMAL_MODEL;
@@ -338,68 +402,30 @@ void FusedLinearPair<Access>::fusedPass(LAMMPS_NS::PairGran *pg, int eflag, int 
                     shear[1] = 0.0;
                     shear[2] = 0.0;
                 }
-                if (HAS_COHESION && sidata.has_force_update) applyPair(pg, i, j, nlocal, newtonPair, delta, iForces, jForces);
-                continue;
-            }
-
-            if (!HAS_COHESION) {
-                // Dry: into the block, with the damping coefficients as below.
-                ContactBlock &b = block_;
-                const int p = b.n;
-                const int types = itype * typeStride + jtype;
-                double gamman = gammanTable[types];
-                double gammat = gammatTable[types];
-                if (!absoluteDamping) {
-                    const double mi = rmass ? rmass[i] : mass[itype];
-                    const double mj = rmass ? rmass[j] : mass[jtype];
-                    double meff = mi * mj / (mi + mj);
-                    if (mask[i] & freezeBit) meff = mj;
-                    if (mask[j] & freezeBit) meff = mi;
-                    gamman = meff * gamman;
-                    gammat = meff * gammat;
+                if (HAS_COHESION && sidata.has_force_update) {
+                    const int g = gap_.n++;
+                    gap_.i[g] = i;
+                    gap_.j[g] = j;
+                    gap_.delta[g][0] = delta[0];
+                    gap_.delta[g][1] = delta[1];
+                    gap_.delta[g][2] = delta[2];
+                    gap_.iForces[g] = iForces;
+                    gap_.jForces[g] = jForces;
+                    order_.entry[order_.n++] = ~g;
+                    if (gap_.n == GapForces::kSize) flushBlock(pg, sidata, nlocal, newtonPair, dt, updateHistory, limitForce);
                 }
-                if (!tangentialDamping) gammat = 0.0;
-                b.d0[p] = delta[0];
-                b.d1[p] = delta[1];
-                b.d2[p] = delta[2];
-                b.rsq[p] = rsq;
-                b.radi[p] = radi;
-                b.radj[p] = radj;
-                b.radsum[p] = radsum;
-                b.vr1[p] = v[i][0] - v[j][0];
-                b.vr2[p] = v[i][1] - v[j][1];
-                b.vr3[p] = v[i][2] - v[j][2];
-                b.wi0[p] = omega[i][0];
-                b.wi1[p] = omega[i][1];
-                b.wi2[p] = omega[i][2];
-                b.wj0[p] = omega[j][0];
-                b.wj1[p] = omega[j][1];
-                b.wj2[p] = omega[j][2];
-                b.kn[p] = knTable[types];
-                b.kt[p] = ktTable[types];
-                b.gamman[p] = gamman;
-                b.gammat[p] = gammat;
-                b.mu[p] = muTable[types];
-                double *const shear = &history[shearOffset];
-                b.sh0[p] = shear[0];
-                b.sh1[p] = shear[1];
-                b.sh2[p] = shear[2];
-                b.shear[p] = shear;
-                b.flags[p] = flags;
-                b.i[p] = i;
-                b.j[p] = j;
-                if (++b.n == ContactBlock::kSize) flushBlock(pg, b, nlocal, newtonPair, dt, updateHistory, limitForce);
                 continue;
             }
 
-            // Touching: the sphere's normal and the effective mass, as the generic loop has them.
-            const double r = std::sqrt(rsq);
-            const double rinv = 1.0 / r;
-            const double en[3] = {delta[0] * rinv, delta[1] * rinv, delta[2] * rinv};
+            // Touching: into the block, with the damping coefficients of the normal model (the
+            // effective mass is per pair; the cohesion models fused here read no masses, so
+            // sidata.mi, mj, meff stay unset).
+            if (flags) *flags |= CONTACT_NORMAL_MODEL;
+            ContactBlock &b = block_;
+            const int p = b.n;
             const int types = itype * typeStride + jtype;
             double gamman = gammanTable[types];
             double gammat = gammatTable[types];
-            // (The cohesion models fused here read no masses: sidata.mi, mj, meff stay unset.)
             if (!absoluteDamping) {
                 const double mi = rmass ? rmass[i] : mass[itype];
                 const double mj = rmass ? rmass[j] : mass[jtype];
@@ -410,131 +436,46 @@ void FusedLinearPair<Access>::fusedPass(LAMMPS_NS::PairGran *pg, int eflag, int 
                 gammat = meff * gammat;
             }
             if (!tangentialDamping) gammat = 0.0;
-
-            // Surface model default: relative velocity at the contact point.
-            const double *const vi = v[i];
-            const double *const vj = v[j];
-            const double *const wi = omega[i];
-            const double *const wj = omega[j];
-            const double vr1 = vi[0] - vj[0];
-            const double vr2 = vi[1] - vj[1];
-            const double vr3 = vi[2] - vj[2];
-            const double vn = vr1 * en[0] + vr2 * en[1] + vr3 * en[2];
-            const double vt1 = vr1 - vn * en[0];
-            const double vt2 = vr2 - vn * en[1];
-            const double vt3 = vr3 - vn * en[2];
-            const double deltan = radsum - r;
-            const double cri = radi - 0.5 * deltan;
-            const double crj = radj - 0.5 * deltan;
-            const double wr1 = (cri * wi[0] + crj * wj[0]) * rinv;
-            const double wr2 = (cri * wi[1] + crj * wj[1]) * rinv;
-            const double wr3 = (cri * wi[2] + crj * wj[2]) * rinv;
-            const double vtr1 = vt1 - (delta[2] * wr2 - delta[1] * wr3);
-            const double vtr2 = vt2 - (delta[0] * wr3 - delta[2] * wr1);
-            const double vtr3 = vt3 - (delta[1] * wr1 - delta[0] * wr2);
-
-            // Normal model hooke/stiffness: spring and dashpot.
-            if (flags) *flags |= CONTACT_NORMAL_MODEL;
-            const double kt = ktTable[types];
-            double Fn = -gamman * vn + knTable[types] * deltan;
-            if (limitForce && Fn < 0.0) Fn = 0.0;
-            iForces.reset();
-            jForces.reset();
-            iForces.delta_F[0] += Fn * en[0];
-            iForces.delta_F[1] += Fn * en[1];
-            iForces.delta_F[2] += Fn * en[2];
-            jForces.delta_F[0] += -iForces.delta_F[0];
-            jForces.delta_F[1] += -iForces.delta_F[1];
-            jForces.delta_F[2] += -iForces.delta_F[2];
-
-            if (HAS_COHESION) {
-                sidata.r = r;
-                sidata.rinv = rinv;
-                sidata.en[0] = en[0];
-                sidata.en[1] = en[1];
-                sidata.en[2] = en[2];
-                sidata.omega_i = omega[i];
-                sidata.omega_j = omega[j];
-                sidata.vn = vn;
-                sidata.deltan = deltan;
-                sidata.cri = cri;
-                sidata.crj = crj;
-                sidata.wr1 = wr1;
-                sidata.wr2 = wr2;
-                sidata.wr3 = wr3;
-                sidata.vtr1 = vtr1;
-                sidata.vtr2 = vtr2;
-                sidata.vtr3 = vtr3;
-                sidata.P_diss = 0.0;
-                sidata.Fn = Fn;
-                sidata.kn = knTable[types];
-                sidata.kt = kt;
-                sidata.gamman = gamman;
-                sidata.gammat = gammat;
-                cohesion.surfacesIntersect(sidata, iForces, jForces);
-                Fn = sidata.Fn;  // a cohesion model may add to it (tangential_reduce)
-            }
-
-            // Tangential model history: the spring's elongation, rotated into the contact plane
-            // and cut at Coulomb's limit.
-            if (flags) *flags |= CONTACT_TANGENTIAL_MODEL;
+            b.d0[p] = delta[0];
+            b.d1[p] = delta[1];
+            b.d2[p] = delta[2];
+            b.rsq[p] = rsq;
+            b.radi[p] = radi;
+            b.radj[p] = radj;
+            b.radsum[p] = radsum;
+            b.vr1[p] = v[i][0] - v[j][0];
+            b.vr2[p] = v[i][1] - v[j][1];
+            b.vr3[p] = v[i][2] - v[j][2];
+            b.wi0[p] = omega[i][0];
+            b.wi1[p] = omega[i][1];
+            b.wi2[p] = omega[i][2];
+            b.wj0[p] = omega[j][0];
+            b.wj1[p] = omega[j][1];
+            b.wj2[p] = omega[j][2];
+            b.kn[p] = knTable[types];
+            b.kt[p] = ktTable[types];
+            b.gamman[p] = gamman;
+            b.gammat[p] = gammat;
+            b.mu[p] = muTable[types];
             double *const shear = &history[shearOffset];
-            if (updateHistory) {
-                shear[0] += vtr1 * dt;
-                shear[1] += vtr2 * dt;
-                shear[2] += vtr3 * dt;
-                const double rsht = shear[0] * en[0] + shear[1] * en[1] + shear[2] * en[2];
-                shear[0] -= rsht * en[0];
-                shear[1] -= rsht * en[1];
-                shear[2] -= rsht * en[2];
+            b.sh0[p] = shear[0];
+            b.sh1[p] = shear[1];
+            b.sh2[p] = shear[2];
+            b.shear[p] = shear;
+            b.flags[p] = flags;
+            b.i[p] = i;
+            b.j[p] = j;
+            if (HAS_COHESION) {
+                b.history[p] = history;
+                b.itype[p] = itype;
+                b.jtype[p] = jtype;
+                order_.entry[order_.n++] = p;
             }
-            const double shrmag = std::sqrt(shear[0] * shear[0] + shear[1] * shear[1] + shear[2] * shear[2]);
-            double Ft1 = -(kt * shear[0]);
-            double Ft2 = -(kt * shear[1]);
-            double Ft3 = -(kt * shear[2]);
-            const double ftShear = kt * shrmag;
-            const double ftFriction = muTable[types] * std::fabs(Fn);
-            if (ftShear > ftFriction) {
-                if (shrmag != 0.0) {
-                    const double ratio = ftFriction / ftShear;
-                    Ft1 *= ratio;
-                    Ft2 *= ratio;
-                    Ft3 *= ratio;
-                    if (updateHistory) {
-                        shear[0] = -Ft1 / kt;
-                        shear[1] = -Ft2 / kt;
-                        shear[2] = -Ft3 / kt;
-                    }
-                } else {
-                    Ft1 = Ft2 = Ft3 = 0.0;
-                }
-            } else {
-                Ft1 -= gammat * vtr1;
-                Ft2 -= gammat * vtr2;
-                Ft3 -= gammat * vtr3;
-            }
-            const double tor1 = en[1] * Ft3 - en[2] * Ft2;
-            const double tor2 = en[2] * Ft1 - en[0] * Ft3;
-            const double tor3 = en[0] * Ft2 - en[1] * Ft1;
-            iForces.delta_F[0] += Ft1;
-            iForces.delta_F[1] += Ft2;
-            iForces.delta_F[2] += Ft3;
-            jForces.delta_F[0] += -Ft1;
-            jForces.delta_F[1] += -Ft2;
-            jForces.delta_F[2] += -Ft3;
-            iForces.delta_torque[0] += -cri * tor1;
-            iForces.delta_torque[1] += -cri * tor2;
-            iForces.delta_torque[2] += -cri * tor3;
-            jForces.delta_torque[0] += -crj * tor1;
-            jForces.delta_torque[1] += -crj * tor2;
-            jForces.delta_torque[2] += -crj * tor3;
-
-            if (HAS_COHESION) cohesion.endSurfacesIntersect(sidata, iForces, jForces);
-            applyPair(pg, i, j, nlocal, newtonPair, delta, iForces, jForces);
+            if (++b.n == ContactBlock::kSize) flushBlock(pg, sidata, nlocal, newtonPair, dt, updateHistory, limitForce);
         }
     }
 
-    if (!HAS_COHESION) flushBlock(pg, block_, nlocal, newtonPair, dt, updateHistory, limitForce);
+    flushBlock(pg, sidata, nlocal, newtonPair, dt, updateHistory, limitForce);
     if (HAS_COHESION) cohesion.endPass(sidata, iForces, jForces);
 }
 

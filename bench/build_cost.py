@@ -96,18 +96,25 @@ def main(argv=None):
             for nprocs in args.nprocs:
                 rows += run_round(args, k, nprocs, restarts)
     neighlist_cost.write_results(args, rows, ratios, started)
-    print_fastest(rows)
+    write_fastest(args, pd.DataFrame(rows))
 
 
-def print_fastest(rows):
-    """The fastest run of each build and model and their ratios: on a VM whose speed jumps
-    between runs (by 2.4x here, for minutes at a time), the fastest of many short runs is the
+def fastest_runs(frame):
+    """The fastest run of each build and model and their ratio: on a VM whose speed jumps
+    between runs (2.4x here, for minutes at a time), the fastest of many short runs is the
     least disturbed estimate of each build's cost."""
-    frame = pd.DataFrame(rows)
     fastest = frame.groupby(["nprocs", "model", "build"])["seconds"].min().unstack("build")
     fastest["speed_up_b_over_a"] = fastest["a"] / fastest["b"]
+    fastest["runs"] = frame.groupby(["nprocs", "model"])["round"].nunique()
+    return fastest.reset_index()
+
+
+def write_fastest(args, frame):
+    """NAME_fastest.csv in args.out, printed too."""
+    fastest = fastest_runs(frame)
+    fastest.to_csv(os.path.join(args.out, args.name + "_fastest.csv"), index=False, float_format="%.4g")
     print("fastest runs (s):")
-    print(fastest.to_string(float_format="%.4g"))
+    print(fastest.to_string(index=False, float_format="%.4g"))
 
 
 if __name__ == "__main__":

@@ -101,6 +101,9 @@ STUDIES = [
      None, None),
     ("build_cost_contact_block", "22. The dry contacts in SIMD blocks against the per-pair fused loop (paper cell, "
      "45 degree sector, steady shear, 2 and 1 ranks)", "build_cost_contact_block_ratios.csv", None, None),
+    ("build_cost_cohesion_blocks", "23. The cohesion models' contacts in the SIMD blocks too (demo quarter from rest, "
+     "1 rank pinned to one core, fastest of 8 runs): kept for one copy of the contact law, no gain",
+     "build_cost_cohesion_blocks_fastest.csv", None, None),
 ]
 
 

@@ -15,6 +15,14 @@ gtest_discover_tests(test_sector_geometry)
 add_executable(test_liquid_migration unit/test_liquid_migration.cpp)
 target_link_libraries(test_liquid_migration PRIVATE wetgran_laws GTest::gtest_main)
 gtest_discover_tests(test_liquid_migration)
+# The fused loop's contact lanes, compiled as the loop is (no FMA contraction, this machine's
+# vector units) so that the bit-for-bit test sees the loop's arithmetic.
+add_executable(test_contact_block unit/test_contact_block.cpp)
+target_link_libraries(test_contact_block PRIVATE wetgran_laws GTest::gtest_main)
+target_include_directories(test_contact_block SYSTEM PRIVATE "${LIGGGHTS_INCLUDE_DIR}")
+target_compile_options(test_contact_block PRIVATE
+    -ffp-contract=off -fno-math-errno $<$<BOOL:${WETGRAN_HAS_MARCH_NATIVE}>:-march=native>)
+gtest_discover_tests(test_contact_block)
 
 file(GLOB deck_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/decks/test_*.py")
 foreach(test_file IN LISTS deck_tests)

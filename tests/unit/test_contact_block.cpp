@@ -1,0 +1,211 @@
+// Unit tests of the fused loop's contact block (src-plugin/fused/contact_block.h): the lanes
+// against the linear contact written out here as the reference paper's eqs. 2-4 with a Coulomb
+// slider (surface velocity, spring-dashpot normal force, tangential spring rotated into the
+// contact plane and cut at mu |F_n|), for sticking, sliding and zero-length springs; and the
+// cohesion path (normal lanes, a force added pair by pair, tangential lanes) against the dry
+// path, bit for bit when nothing is added, and with Coulomb's limit raised by tangential_reduce.
+#include <gtest/gtest.h>
+#include <cmath>
+#include <random>
+
+#include "fused/contact_block.h"
+
+using Wetgran::ContactBlock;
+
+namespace {
+
+struct Pair {
+    double delta[3], vr[3], wi[3], wj[3], radi, radj, kn, kt, gamman, gammat, mu, shear[3];
+};
+
+// The law, with vectors: what the lanes must compute (up to rounding).
+struct Expected {
+    double fi[3], ti[3], tj[3], shear[3];
+    bool sliding;
+};
+
+double dot(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+Expected law(const Pair &c, double dt, double extraNormal)
+{
+    Expected e;
+    const double r = std::sqrt(dot(c.delta, c.delta));
+    double n[3], vt[3], vtr[3], wr[3], s[3];
+    for (int k = 0; k < 3; ++k) n[k] = c.delta[k] / r;
+    const double overlap = c.radi + c.radj - r;
+    const double vn = dot(c.vr, n);
+    // Contact point at the middle of the overlap: radii r_i - overlap/2, r_j - overlap/2.
+    const double ci = c.radi - overlap / 2, cj = c.radj - overlap / 2;
+    for (int k = 0; k < 3; ++k) {
+        vt[k] = c.vr[k] - vn * n[k];
+        wr[k] = ci * c.wi[k] + cj * c.wj[k];
+    }
+    // Relative tangential velocity at the contact point: vt - (c_i w_i + c_j w_j) x n, n = (x_i - x_j) / r.
+    vtr[0] = vt[0] - (n[2] * wr[1] - n[1] * wr[2]);
+    vtr[1] = vt[1] - (n[0] * wr[2] - n[2] * wr[0]);
+    vtr[2] = vt[2] - (n[1] * wr[0] - n[0] * wr[1]);
+    const double fn = c.kn * overlap - c.gamman * vn;
+    for (int k = 0; k < 3; ++k) s[k] = c.shear[k] + vtr[k] * dt;
+    const double sn = dot(s, n);
+    for (int k = 0; k < 3; ++k) s[k] -= sn * n[k];
+    const double smag = std::sqrt(dot(s, s));
+    double ft[3];
+    const double limit = c.mu * std::fabs(fn + extraNormal);
+    e.sliding = c.kt * smag > limit;
+    if (e.sliding) {
+        for (int k = 0; k < 3; ++k) {
+            ft[k] = smag > 0.0 ? -c.kt * s[k] * limit / (c.kt * smag) : 0.0;
+            if (smag > 0.0) s[k] = -ft[k] / c.kt;
+        }
+    } else {
+        for (int k = 0; k < 3; ++k) ft[k] = -c.kt * s[k] - c.gammat * vtr[k];
+    }
+    double torque[3] = {n[1] * ft[2] - n[2] * ft[1], n[2] * ft[0] - n[0] * ft[2], n[0] * ft[1] - n[1] * ft[0]};
+    for (int k = 0; k < 3; ++k) {
+        e.fi[k] = (fn + extraNormal) * n[k] + ft[k];
+        e.ti[k] = -ci * torque[k];
+        e.tj[k] = -cj * torque[k];
+        e.shear[k] = s[k];
+    }
+    return e;
+}
+
+void put(ContactBlock &b, int p, const Pair &c)
+{
+    b.d0[p] = c.delta[0]; b.d1[p] = c.delta[1]; b.d2[p] = c.delta[2];
+    b.rsq[p] = dot(c.delta, c.delta);
+    b.radi[p] = c.radi; b.radj[p] = c.radj; b.radsum[p] = c.radi + c.radj;
+    b.vr1[p] = c.vr[0]; b.vr2[p] = c.vr[1]; b.vr3[p] = c.vr[2];
+    b.wi0[p] = c.wi[0]; b.wi1[p] = c.wi[1]; b.wi2[p] = c.wi[2];
+    b.wj0[p] = c.wj[0]; b.wj1[p] = c.wj[1]; b.wj2[p] = c.wj[2];
+    b.kn[p] = c.kn; b.kt[p] = c.kt; b.gamman[p] = c.gamman; b.gammat[p] = c.gammat; b.mu[p] = c.mu;
+    b.sh0[p] = c.shear[0]; b.sh1[p] = c.shear[1]; b.sh2[p] = c.shear[2];
+}
+
+// Contacts of mm grains (overlaps up to 1% of the radius), velocities ~ 0.1 m/s, spring
+// elongations from none to well past Coulomb's limit.
+std::vector<Pair> contacts(int n, unsigned seed)
+{
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(-1.0, 1.0), radius(0.7e-3, 1.5e-3), depth(0.0, 0.01);
+    std::vector<Pair> out;
+    for (int p = 0; p < n; ++p) {
+        Pair c;
+        c.radi = radius(rng);
+        c.radj = radius(rng);
+        double dir[3] = {u(rng), u(rng), u(rng)};
+        const double len = std::sqrt(dot(dir, dir));
+        const double r = (c.radi + c.radj) * (1.0 - depth(rng));
+        for (int k = 0; k < 3; ++k) {
+            c.delta[k] = dir[k] / len * r;
+            c.vr[k] = 0.1 * u(rng);
+            c.wi[k] = 50.0 * u(rng);
+            c.wj[k] = 50.0 * u(rng);
+            // Every third contact starts with no elongation, one in six with a large one (sliding).
+            c.shear[k] = p % 3 == 0 ? 0.0 : (p % 6 == 1 ? 1e-4 : 1e-7) * u(rng);
+        }
+        c.kn = 100.0;
+        c.kt = 100.0 * 2.0 / 7.0;
+        c.gamman = 2e-3 * 1e-5;  // meff * gamma_n
+        c.gammat = c.gamman * 2.0 / 7.0;
+        c.mu = p % 4 == 0 ? 0.0 : 0.5;  // mu = 0: every spring of non-zero length is cut to nothing
+        out.push_back(c);
+    }
+    return out;
+}
+
+const double kDt = 1e-5;
+
+void expectNear(double value, double expected, double scale)
+{
+    EXPECT_NEAR(value, expected, 1e-9 * scale + 1e-300);
+}
+
+TEST(ContactBlock, LanesComputeTheLinearContactWithCoulombsLimit)
+{
+    const std::vector<Pair> pairs = contacts(ContactBlock::kSize, 15485863u);
+    static ContactBlock b;
+    b.n = ContactBlock::kSize;
+    for (int p = 0; p < b.n; ++p) put(b, p, pairs[p]);
+    Wetgran::linearContacts<true, false>(b, kDt);
+    int sliding = 0, sticking = 0;
+    for (int p = 0; p < b.n; ++p) {
+        const Expected e = law(pairs[p], kDt, 0.0);
+        const double f = std::sqrt(dot(e.fi, e.fi));
+        expectNear(b.fi0[p], e.fi[0], f);
+        expectNear(b.fi1[p], e.fi[1], f);
+        expectNear(b.fi2[p], e.fi[2], f);
+        // Newton's third law: j gets the opposite force.
+        EXPECT_EQ(b.fj0[p], -b.fi0[p]);
+        EXPECT_EQ(b.fj2[p], -b.fi2[p]);
+        const double t = f * 2e-3;
+        expectNear(b.ti0[p], e.ti[0], t);
+        expectNear(b.ti1[p], e.ti[1], t);
+        expectNear(b.tj2[p], e.tj[2], t);
+        const double s = std::sqrt(dot(e.shear, e.shear)) + 1e-12;
+        expectNear(b.sh0[p], e.shear[0], s);
+        expectNear(b.sh1[p], e.shear[1], s);
+        expectNear(b.sh2[p], e.shear[2], s);
+        e.sliding ? ++sliding : ++sticking;
+    }
+    EXPECT_GT(sliding, 5);   // the set covers both branches of the slider
+    EXPECT_GT(sticking, 5);
+}
+
+TEST(ContactBlock, CohesionPathIsTheDryPathWhenNothingIsAdded)
+{
+    const std::vector<Pair> pairs = contacts(ContactBlock::kSize - 3, 104729u + 10000u);
+    static ContactBlock dry, wet;
+    dry.n = wet.n = static_cast<int>(pairs.size());
+    for (int p = 0; p < dry.n; ++p) {
+        put(dry, p, pairs[p]);
+        put(wet, p, pairs[p]);
+    }
+    Wetgran::linearContacts<true, true>(dry, kDt);
+    Wetgran::normalContacts<true>(wet);
+    Wetgran::tangentialContacts<true>(wet, kDt);
+    for (int p = 0; p < dry.n; ++p) {
+        // The same operations in the same order: the same bits.
+        EXPECT_EQ(dry.fi0[p], wet.fi0[p]);
+        EXPECT_EQ(dry.fi1[p], wet.fi1[p]);
+        EXPECT_EQ(dry.fj2[p], wet.fj2[p]);
+        EXPECT_EQ(dry.ti0[p], wet.ti0[p]);
+        EXPECT_EQ(dry.tj1[p], wet.tj1[p]);
+        EXPECT_EQ(dry.sh0[p], wet.sh0[p]);
+        EXPECT_EQ(dry.sh2[p], wet.sh2[p]);
+    }
+}
+
+TEST(ContactBlock, AForceAddedBetweenTheLanesReachesTheTotalAndCoulombsLimit)
+{
+    // A cohesion model with tangential_reduce adds its (attractive) force to the pair's and to
+    // the normal force that Coulomb's limit uses.
+    const std::vector<Pair> pairs = contacts(64, 7919u + 10000u);
+    static ContactBlock b;
+    b.n = static_cast<int>(pairs.size());
+    for (int p = 0; p < b.n; ++p) put(b, p, pairs[p]);
+    Wetgran::normalContacts<false>(b);
+    const double fCohesion = -2e-4;  // N, about a Willett bridge's f_max for mm grains
+    for (int p = 0; p < b.n; ++p) {
+        b.fi0[p] += fCohesion * b.en0[p];
+        b.fi1[p] += fCohesion * b.en1[p];
+        b.fi2[p] += fCohesion * b.en2[p];
+        b.fj0[p] -= fCohesion * b.en0[p];
+        b.fj1[p] -= fCohesion * b.en1[p];
+        b.fj2[p] -= fCohesion * b.en2[p];
+        b.Fn[p] += fCohesion;
+    }
+    Wetgran::tangentialContacts<true>(b, kDt);
+    for (int p = 0; p < b.n; ++p) {
+        const Expected e = law(pairs[p], kDt, fCohesion);
+        const double f = std::sqrt(dot(e.fi, e.fi)) + std::fabs(fCohesion);
+        expectNear(b.fi0[p], e.fi[0], f);
+        expectNear(b.fi1[p], e.fi[1], f);
+        expectNear(b.fi2[p], e.fi[2], f);
+        expectNear(b.fj1[p], -e.fi[1], f);
+        const double s = std::sqrt(dot(e.shear, e.shear)) + 1e-12;
+        expectNear(b.sh1[p], e.shear[1], s);
+    }
+}
+
+} // namespace

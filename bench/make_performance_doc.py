@@ -104,6 +104,8 @@ STUDIES = [
     ("build_cost_cohesion_blocks", "23. The cohesion models' contacts in the SIMD blocks too (demo quarter from rest, "
      "1 rank pinned to one core, fastest of 8 runs): kept for one copy of the contact law, no gain",
      "build_cost_cohesion_blocks_fastest.csv", None, None),
+    ("build_cost_willett_lanes", "24. The Willett bridge's touching force in vector lanes (demo quarter from rest, "
+     "1 rank pinned to one core, 8 rounds)", "build_cost_willett_lanes_ratios.csv", None, None),
 ]
 
 

@@ -145,6 +145,12 @@ public:
         wetgran::addNormalForce(fn, en, scdata.is_wall, scdata.area_ratio, i_forces, j_forces);
     }
 
+    // For the fused loop's lanes (src-plugin/fused/cohesion_lanes.h): where the bridge's flag
+    // and f_max sit in the history, and the switches that change its touching force.
+    int bridgeHistoryOffset() const { return bridgeOffset_; }
+    bool eventCorrection() const { return eventCorrection_; }
+    bool tangentialReduce() const { return tangentialReduce_; }
+
     inline void endSurfacesIntersect(SurfacesIntersectData &, ForceData &, ForceData &) {}
     void beginPass(SurfacesIntersectData &, ForceData &, ForceData &) {}
     void endPass(SurfacesIntersectData &, ForceData &, ForceData &) {}

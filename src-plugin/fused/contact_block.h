@@ -39,6 +39,10 @@ struct ContactBlock {
     double r[kSize], rinv[kSize], en0[kSize], en1[kSize], en2[kSize], vn[kSize], deltan[kSize];
     double cri[kSize], crj[kSize], wr1[kSize], wr2[kSize], wr3[kSize], vtr1[kSize], vtr2[kSize], vtr3[kSize];
     double Fn[kSize];
+    // For a cohesion model's lanes (cohesion_lanes.h): its bond's flag and constant touching
+    // force from the history, and which pairs the lanes did (1) or the model must do (0).
+    double bond[kSize], bondForce[kSize];
+    int byLane[kSize];
     // Outputs: each grain's force and torque from the pair (ForceData's delta_F, delta_torque).
     double fi0[kSize], fi1[kSize], fi2[kSize], fj0[kSize], fj1[kSize], fj2[kSize];
     double ti0[kSize], ti1[kSize], ti2[kSize], tj0[kSize], tj1[kSize], tj2[kSize];

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "contact_models.h"
+#include "fused/cohesion_lanes.h"
 #include "fused/contact_block.h"
 // The packaged fix_insert_stream_predefined.h (a premium stub that pair_gran_base.h includes)
 // derives from FixInsertStream without including its header.
@@ -81,6 +82,7 @@ public:
     typedef LIGGGHTS::ContactModels::ForceData ForceData;
     typedef typename Access::Generic Generic;
     typedef typename Access::Cohesion CohesionModel;
+    typedef typename Access::Lanes Lanes;
     static const bool HAS_COHESION = Access::HAS_COHESION;
 
     FusedLinearPair(LAMMPS_NS::LAMMPS *lmp, LAMMPS_NS::PairGran *parent, int64_t hash)
@@ -116,6 +118,7 @@ public:
         // The registry's tables reach the largest type in use (PropertyRegistry::max_type, a
         // collective call: once per run), not ntypes.
         maxType_ = force->registry.max_type();
+        lanes_.connect(Access::cohesion(generic_));
         announce();
     }
 
@@ -198,7 +201,11 @@ private:
         } else {
             if (limitForce) normalContacts<true>(block);
             else normalContacts<false>(block);
-            for (int p = 0; p < block.n; ++p) cohesionOfPair(sidata, p);
+            lanes_.touching(block, dt);
+            for (int p = 0; p < block.n; ++p) {
+                if (!Lanes::ENABLED || !block.byLane[p]) cohesionOfPair(sidata, p);
+                else if (block.flags[p]) *block.flags[p] |= LIGGGHTS::ContactModels::CONTACT_COHESION_MODEL;
+            }
             if (updateHistory) tangentialContacts<true>(block, dt);
             else tangentialContacts<false>(block, dt);
         }
@@ -280,6 +287,7 @@ private:
 
     Generic generic_;
     ContactBlock block_;
+    Lanes lanes_;
     GapForces gap_;
     PairOrder order_;
     bool fused_;
@@ -467,6 +475,7 @@ void FusedLinearPair<Access>::fusedPass(LAMMPS_NS::PairGran *pg, int eflag, int 
             b.j[p] = j;
             if (HAS_COHESION) {
                 b.history[p] = history;
+                lanes_.gather(b, p, history);
                 b.itype[p] = itype;
                 b.jtype[p] = jtype;
                 order_.entry[order_.n++] = p;

@@ -14,6 +14,16 @@ using namespace LIGGGHTS::ContactModels;
 typedef NormalModel<HOOKE_STIFFNESS> LinearNormal;
 typedef TangentialModel<TANGENTIAL_HISTORY> HistoryTangential;
 
+// The cohesion models whose touching force has vector lanes (fused/cohesion_lanes.h).
+template <int COHESION>
+struct LanesOf {
+    typedef Wetgran::NoLanes type;
+};
+template <>
+struct LanesOf<COHESION_WILLETT_CAPILLARY> {
+    typedef Wetgran::WillettLanes type;
+};
+
 template <int COHESION>
 struct Variant {
     static const char *cohesionName();
@@ -21,6 +31,7 @@ struct Variant {
     typedef ContactModel<Style> Model;
     typedef LIGGGHTS::PairStyles::Granular<Model> Generic;
     typedef CohesionModel<COHESION> Cohesion;
+    typedef typename LanesOf<COHESION>::type Lanes;
 };
 
 typedef Variant<COHESION_OFF> Dry;
@@ -77,6 +88,7 @@ template <typename V, typename ModelTag, typename NormalTag, typename Tangential
 struct Access {
     typedef typename V::Generic Generic;
     typedef typename V::Cohesion Cohesion;
+    typedef typename V::Lanes Lanes;
     static const bool HAS_COHESION = V::Style::COHESION != COHESION_OFF;
     static const char *cohesionName() { return V::cohesionName(); }
 

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <random>
 
+#include "fused/cohesion_lanes.h"
 #include "fused/contact_block.h"
 
 using Wetgran::ContactBlock;
@@ -206,6 +207,53 @@ TEST(ContactBlock, AForceAddedBetweenTheLanesReachesTheTotalAndCoulombsLimit)
         const double s = std::sqrt(dot(e.shear, e.shear)) + 1e-12;
         expectNear(b.sh1[p], e.shear[1], s);
     }
+}
+
+// What WillettLanes reads of the Willett model (its accessors), set by hand.
+struct WillettSettings {
+    int offset;
+    bool correction, reduce;
+    int bridgeHistoryOffset() const { return offset; }
+    bool eventCorrection() const { return correction; }
+    bool tangentialReduce() const { return reduce; }
+};
+
+TEST(WillettLanes, BridgedPairsPullWithFmaxAndTheRestGoToTheModel)
+{
+    // History of each pair: [unused, bridge flag, f_max]; offset 1.
+    const std::vector<Pair> pairs = contacts(48, 15485867u);
+    static ContactBlock b;
+    b.n = static_cast<int>(pairs.size());
+    std::vector<double> history(3 * b.n);
+    Wetgran::WillettLanes lanes;
+    lanes.connect(WillettSettings{1, true, true});
+    for (int p = 0; p < b.n; ++p) {
+        put(b, p, pairs[p]);
+        history[3 * p + 1] = p % 5 == 0 ? 0.0 : 1.0;  // one in five has no bridge yet
+        history[3 * p + 2] = 1e-4 * (1.0 + p);
+        lanes.gather(b, p, &history[3 * p]);
+    }
+    // One contact that may have begun in this step: overlap below 2 |v_n| dt.
+    b.rsq[3] = std::pow(b.radsum[3] - 1e-9, 2);
+    b.vr1[3] = 1.0 * b.d0[3] / std::sqrt(b.rsq[3]) * 10.0;
+    Wetgran::normalContacts<false>(b);
+    static ContactBlock before;
+    before = b;
+    lanes.touching(b, kDt);
+    int byLane = 0;
+    for (int p = 0; p < b.n; ++p) {
+        const double gap = b.r[p] - b.radsum[p];
+        const bool event = !(gap * gap > 4.0 * b.vn[p] * b.vn[p] * kDt * kDt);
+        const bool expectLane = p % 5 != 0 && !event;
+        EXPECT_EQ(b.byLane[p] != 0, expectLane) << "pair " << p;
+        const double fn = expectLane ? -history[3 * p + 2] : 0.0;
+        EXPECT_EQ(b.fi0[p], expectLane ? before.fi0[p] + fn * b.en0[p] : before.fi0[p]);
+        EXPECT_EQ(b.fj2[p], expectLane ? before.fj2[p] - fn * b.en2[p] : before.fj2[p]);
+        EXPECT_EQ(b.Fn[p], expectLane ? before.Fn[p] + fn : before.Fn[p]);  // tangential_reduce on
+        byLane += expectLane;
+    }
+    EXPECT_FALSE(b.byLane[3]);  // the event goes to the model
+    EXPECT_GT(byLane, b.n / 2);
 }
 
 } // namespace

@@ -106,6 +106,10 @@ STUDIES = [
      "build_cost_cohesion_blocks_fastest.csv", None, None),
     ("build_cost_willett_lanes", "24. The Willett bridge's touching force in vector lanes (demo quarter from rest, "
      "1 rank pinned to one core, 8 rounds)", "build_cost_willett_lanes_ratios.csv", None, None),
+    ("build_cost_session_demo", "25. Studies 23 and 24 together, demo quarter in steady shear (from restart "
+     "files), 2 ranks", "build_cost_session_demo_fastest.csv", None, None),
+    ("build_cost_session_demo_1rank", "25b. The same on 1 rank pinned to one core", "build_cost_session_demo_1rank_ratios.csv",
+     None, None),
 ]
 
 

@@ -76,7 +76,7 @@ def main(argv=None):
     neighlist_cost.add_start_options(p)
     p.add_argument("--core", type=int,
                    help="pin every run to this core (1 rank; with many short rounds, compare the "
-                        "fastest runs: see bench/notes/build_cost_willett_blocks.md)")
+                        "fastest runs: see bench/notes/build_cost_cohesion_blocks.md)")
     p.add_argument("--work", default=os.path.join(ROOT, "runs", "bench_build_cost"))
     p.add_argument("--name", default="build_cost")
     p.add_argument("--out", default=os.path.join(ROOT, "bench", "results"))

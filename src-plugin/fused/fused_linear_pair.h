@@ -233,6 +233,28 @@ private:
         order_.n = 0;
     }
 
+    // The part of the record a cohesion model reads of every pair, touching or on the gap.
+    void describePair(LIGGGHTS::ContactModels::SurfacesCloseData &data, int i, int j, double radi, double radj,
+                      double radsum, double rsq, const double *delta, int *flags, double *history, int itype,
+                      int jtype) const
+    {
+        data.i = i;
+        data.j = j;
+        data.radi = radi;
+        data.radj = radj;
+        data.radsum = radsum;
+        data.rsq = rsq;
+        data.delta[0] = delta[0];
+        data.delta[1] = delta[1];
+        data.delta[2] = delta[2];
+        data.contact_flags = flags;
+        data.contact_history = history;
+        data.v_i = atom->v[i];
+        data.v_j = atom->v[j];
+        data.itype = itype;
+        data.jtype = jtype;
+    }
+
     // The cohesion model of the block's touching pair p, handed the record LIGGGHTS' loop fills
     // between its normal and tangential models. (The models fused here, register_fused_pairs.cpp,
     // do nothing in endSurfacesIntersect, which this loop does not call.)
@@ -240,21 +262,9 @@ private:
     {
         ContactBlock &b = block_;
         const int i = b.i[p], j = b.j[p];
-        sidata.i = i;
-        sidata.j = j;
-        sidata.radi = b.radi[p];
-        sidata.radj = b.radj[p];
-        sidata.radsum = b.radsum[p];
-        sidata.rsq = b.rsq[p];
-        sidata.delta[0] = b.d0[p];
-        sidata.delta[1] = b.d1[p];
-        sidata.delta[2] = b.d2[p];
-        sidata.contact_flags = b.flags[p];
-        sidata.contact_history = b.history[p];
-        sidata.v_i = atom->v[i];
-        sidata.v_j = atom->v[j];
-        sidata.itype = b.itype[p];
-        sidata.jtype = b.jtype[p];
+        const double delta[3] = {b.d0[p], b.d1[p], b.d2[p]};
+        describePair(sidata, i, j, b.radi[p], b.radj[p], b.radsum[p], b.rsq[p], delta, b.flags[p], b.history[p],
+                     b.itype[p], b.jtype[p]);
         sidata.r = b.r[p];
         sidata.rinv = b.rinv[p];
         sidata.en[0] = b.en0[p];
@@ -381,23 +391,8 @@ void FusedLinearPair<Access>::fusedPass(LAMMPS_NS::PairGran *pg, int eflag, int 
                 // On the gap within the contact distance: normal, cohesion and tangential models'
                 // surfacesClose (only a cohesion model applies a force here; it is applied with
                 // the block, in the list's order).
-                if (HAS_COHESION) {
-                    sidata.i = i;
-                    sidata.j = j;
-                    sidata.radi = radi;
-                    sidata.radj = radj;
-                    sidata.radsum = radsum;
-                    sidata.rsq = rsq;
-                    sidata.delta[0] = delta[0];
-                    sidata.delta[1] = delta[1];
-                    sidata.delta[2] = delta[2];
-                    sidata.contact_flags = flags;
-                    sidata.contact_history = history;
-                    sidata.v_i = v[i];
-                    sidata.v_j = v[j];
-                    sidata.itype = itype;
-                    sidata.jtype = jtype;
-                }
+                if (HAS_COHESION)
+                    describePair(sidata, i, j, radi, radj, radsum, rsq, delta, flags, history, itype, jtype);
                 iForces.reset();
                 jForces.reset();
                 if (flags) *flags |= CONTACT_NORMAL_MODEL;

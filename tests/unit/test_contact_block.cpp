@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "fused/cohesion_lanes.h"
 #include "fused/contact_block.h"

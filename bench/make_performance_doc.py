@@ -110,6 +110,10 @@ STUDIES = [
      "files), 2 ranks", "build_cost_session_demo_fastest.csv", None, None),
     ("build_cost_session_demo_1rank", "25b. The same on 1 rank pinned to one core", "build_cost_session_demo_1rank_ratios.csv",
      None, None),
+    ("build_cost_gap_lanes", "26. The Willett bridges on the gap in vector lanes, and the lanes vectorized (demo quarter "
+     "in steady shear, 1 rank pinned to one core, fastest of 8 runs)", "build_cost_gap_lanes_fastest.csv", None, None),
+    ("build_cost_vector512", "26b. The fused loop in 512-bit vectors against 256-bit (GCC's choice): not kept",
+     "build_cost_vector512_fastest.csv", None, None),
 ]
 
 

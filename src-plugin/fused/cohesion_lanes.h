@@ -3,12 +3,20 @@
 // to the model, the rest go to it as before. The lanes do the model's operations in its order,
 // so the bits are the model's (tests/decks/test_fused_loop.py compares with LIGGGHTS' loop).
 //
-// NoLanes: every touching pair goes to the model (linear/irreversible).
+// The same for the pairs on the gap within LIGGGHTS' contact distance (a GapBlock).
+//
+// NoLanes: every pair goes to the model (linear/irreversible).
 // WillettLanes: cohesion willett/capillary. A bridged pair in contact pulls with -f_max (cached in
 // its history); only the step in which a contact may have begun (|gap| within 2 |v_n| dt, the
-// model's test) and a pair without a bridge yet (it forms here) need the model.
+// model's test) and a pair without a bridge yet (it forms here) need the model. On the gap, a
+// pair without a bridge has no force (the model's first test, done as the block is filled), and
+// a bridged one pulls with eq. 7; only the step in which it may have left contact (gap within
+// |v_i - v_j| dt) or passed s_crit (it ruptures), and a pair that moves too far in a step for
+// the contact distance (the model warns), need the model.
 #ifndef WETGRAN_FUSED_COHESION_LANES_H
 #define WETGRAN_FUSED_COHESION_LANES_H
+
+#include <cmath>
 
 #include "contact_interface.h"
 #include "fused/contact_block.h"
@@ -21,6 +29,8 @@ struct NoLanes {
     void connect(const Model &) {}
     WETGRAN_LANE void gather(ContactBlock &, int, const double *) const {}
     void touching(ContactBlock &, double) const {}
+    WETGRAN_LANE bool gatherGap(GapBlock &, int, const double *) const { return true; }
+    void gap(GapBlock &, double, double) const {}
 };
 
 class WillettLanes {
@@ -54,8 +64,9 @@ public:
         for (int p = 0; p < n; ++p) {
             const double gap = b.r[p] - b.radsum[p];
             const double vn = b.vn[p];
-            const bool noEvent = !eventCorrection || gap * gap > 4.0 * vn * vn * dt * dt;
-            const bool lane = b.bond[p] != 0.0 && noEvent;
+            // (& and |, not && and ||: a branch in the loop keeps it from being vectorized.)
+            const bool noEvent = !eventCorrection | (gap * gap > 4.0 * vn * vn * dt * dt);
+            const bool lane = (b.bond[p] != 0.0) & noEvent;
             const double fn = -b.bondForce[p];
             const double fx = fn * b.en0[p], fy = fn * b.en1[p], fz = fn * b.en2[p];
             b.fi0[p] = lane ? b.fi0[p] + fx : b.fi0[p];
@@ -64,8 +75,56 @@ public:
             b.fj0[p] = lane ? b.fj0[p] - fx : b.fj0[p];
             b.fj1[p] = lane ? b.fj1[p] - fy : b.fj1[p];
             b.fj2[p] = lane ? b.fj2[p] - fz : b.fj2[p];
-            b.Fn[p] = lane && tangentialReduce ? b.Fn[p] + fn : b.Fn[p];
+            b.Fn[p] = lane & tangentialReduce ? b.Fn[p] + fn : b.Fn[p];
             b.byLane[p] = lane;
+        }
+    }
+
+    // A pair on the gap, as the gap block is filled: its bridge's constants; false when it has
+    // no bridge (the model's surfacesClose would then only clear its cohesion flag).
+    WETGRAN_LANE bool gatherGap(GapBlock &g, int q, const double *history) const
+    {
+        const double *const h = &history[bridgeOffset_];
+        if (h[0] == 0.0) return false;
+        g.bondForce[q] = h[1];
+        g.bondInvLength[q] = h[2];
+        g.bondRange[q] = h[3];
+        return true;
+    }
+
+    // The bridges on the gap the lanes can do (g.byLane[q] = 1), as
+    // CohesionModel<COHESION_WILLETT_CAPILLARY>::surfacesClose, willettGapForce, its ReachGuard and
+    // addNormalForce compute them; reach = LIGGGHTS' contact distance factor - 1.
+    void gap(GapBlock &g, double dt, double reach) const
+    {
+        const int n = g.n;
+        const bool eventCorrection = eventCorrection_;
+#pragma GCC ivdep
+        for (int q = 0; q < n; ++q) {
+            const double r = std::sqrt(g.rsq[q]);
+            const double s = r - g.radsum[q];
+            // The relative motion of a step: what the event test and the reach guard compare.
+            const double dv0 = g.vr1[q] * dt, dv1 = g.vr2[q] * dt, dv2 = g.vr3[q] * dt;
+            double step2 = 0.0;
+            step2 += dv0 * dv0;
+            step2 += dv1 * dv1;
+            step2 += dv2 * dv2;
+            const double margin = reach * g.radsum[q] - g.bondRange[q];
+            const bool noEvent = !eventCorrection | (s * s > step2);
+            const bool lane = (s > 0.0) & !(s > g.bondRange[q]) & noEvent & (step2 <= margin * margin);
+            const double sh = s * g.bondInvLength[q];
+            const double fn = -g.bondForce[q] / (1.0 + sh * (1.05 + 2.5 * sh));
+            const double rinv = 1.0 / r;
+            const double fx = fn * (g.d0[q] * rinv), fy = fn * (g.d1[q] * rinv), fz = fn * (g.d2[q] * rinv);
+            g.fi0[q] = 0.0 + fx;
+            g.fi1[q] = 0.0 + fy;
+            g.fi2[q] = 0.0 + fz;
+            g.fj0[q] = 0.0 - fx;
+            g.fj1[q] = 0.0 - fy;
+            g.fj2[q] = 0.0 - fz;
+            g.ti0[q] = g.ti1[q] = g.ti2[q] = g.tj0[q] = g.tj1[q] = g.tj2[q] = 0.0;
+            g.hasForce[q] = lane;
+            g.byLane[q] = lane;
         }
     }
 

@@ -1,7 +1,8 @@
 // The linear contact of the fused loop (fused_linear_pair.h) evaluated for a block of touching
-// pairs at once, so that the compiler runs it in SIMD registers (AVX-512 on this machine: eight
-// contacts per instruction). Square roots, divisions, products and sums round in a vector lane
-// exactly as in a scalar register, and every operation here is the per-pair loop's, in its order
+// pairs at once, so that the compiler runs it in SIMD registers (GCC 12 with -march=native:
+// 256-bit vectors, four contacts per instruction; 512-bit ones ran slower, doc/performance.md
+// 26b). Square roots, divisions, products and sums round in a vector lane exactly as in a scalar
+// register, and every operation here is the per-pair loop's, in its order
 // (the Coulomb cut's branches become selects of values computed in both): the results are the
 // same to the last bit. The pairs are gathered in the neighbour list's order and their forces
 // added to the grains afterwards in that order, so the sums over each grain are the same too.
@@ -25,8 +26,33 @@
 
 namespace Wetgran {
 
-struct ContactBlock {
-    static const int kSize = 128;
+// What a block's pairs give their grains (ForceData's delta_F and delta_torque), one array per
+// component so that the lanes store them as vectors; as ForceData for a model, and back.
+template <int SIZE>
+struct PairForces {
+    static const int kSize = SIZE;
+    double fi0[kSize], fi1[kSize], fi2[kSize], fj0[kSize], fj1[kSize], fj2[kSize];
+    double ti0[kSize], ti1[kSize], ti2[kSize], tj0[kSize], tj1[kSize], tj2[kSize];
+
+    void forcesOf(int p, LIGGGHTS::ContactModels::ForceData &iForces, LIGGGHTS::ContactModels::ForceData &jForces) const
+    {
+        iForces.delta_F[0] = fi0[p]; iForces.delta_F[1] = fi1[p]; iForces.delta_F[2] = fi2[p];
+        iForces.delta_torque[0] = ti0[p]; iForces.delta_torque[1] = ti1[p]; iForces.delta_torque[2] = ti2[p];
+        jForces.delta_F[0] = fj0[p]; jForces.delta_F[1] = fj1[p]; jForces.delta_F[2] = fj2[p];
+        jForces.delta_torque[0] = tj0[p]; jForces.delta_torque[1] = tj1[p]; jForces.delta_torque[2] = tj2[p];
+    }
+    void setForces(int p, const LIGGGHTS::ContactModels::ForceData &iForces,
+                   const LIGGGHTS::ContactModels::ForceData &jForces)
+    {
+        fi0[p] = iForces.delta_F[0]; fi1[p] = iForces.delta_F[1]; fi2[p] = iForces.delta_F[2];
+        ti0[p] = iForces.delta_torque[0]; ti1[p] = iForces.delta_torque[1]; ti2[p] = iForces.delta_torque[2];
+        fj0[p] = jForces.delta_F[0]; fj1[p] = jForces.delta_F[1]; fj2[p] = jForces.delta_F[2];
+        tj0[p] = jForces.delta_torque[0]; tj1[p] = jForces.delta_torque[1]; tj2[p] = jForces.delta_torque[2];
+    }
+};
+
+// The touching pairs of a pass; their outputs are PairForces'.
+struct ContactBlock : PairForces<128> {
     int n;
     // Inputs, gathered per pair.
     double d0[kSize], d1[kSize], d2[kSize], rsq[kSize], radi[kSize], radj[kSize], radsum[kSize];
@@ -43,31 +69,11 @@ struct ContactBlock {
     // force from the history, and which pairs the lanes did (1) or the model must do (0).
     double bond[kSize], bondForce[kSize];
     int byLane[kSize];
-    // Outputs: each grain's force and torque from the pair (ForceData's delta_F, delta_torque).
-    double fi0[kSize], fi1[kSize], fi2[kSize], fj0[kSize], fj1[kSize], fj2[kSize];
-    double ti0[kSize], ti1[kSize], ti2[kSize], tj0[kSize], tj1[kSize], tj2[kSize];
     // Where each pair goes back to.
     int i[kSize], j[kSize], itype[kSize], jtype[kSize];
     int *flags[kSize];
     double *history[kSize];
     double *shear[kSize];
-
-    // A pair's forces as ForceData (for a cohesion model), and back.
-    void forcesOf(int p, LIGGGHTS::ContactModels::ForceData &iForces, LIGGGHTS::ContactModels::ForceData &jForces) const
-    {
-        iForces.delta_F[0] = fi0[p]; iForces.delta_F[1] = fi1[p]; iForces.delta_F[2] = fi2[p];
-        iForces.delta_torque[0] = ti0[p]; iForces.delta_torque[1] = ti1[p]; iForces.delta_torque[2] = ti2[p];
-        jForces.delta_F[0] = fj0[p]; jForces.delta_F[1] = fj1[p]; jForces.delta_F[2] = fj2[p];
-        jForces.delta_torque[0] = tj0[p]; jForces.delta_torque[1] = tj1[p]; jForces.delta_torque[2] = tj2[p];
-    }
-    void setForces(int p, const LIGGGHTS::ContactModels::ForceData &iForces,
-                   const LIGGGHTS::ContactModels::ForceData &jForces)
-    {
-        fi0[p] = iForces.delta_F[0]; fi1[p] = iForces.delta_F[1]; fi2[p] = iForces.delta_F[2];
-        ti0[p] = iForces.delta_torque[0]; ti1[p] = iForces.delta_torque[1]; ti2[p] = iForces.delta_torque[2];
-        fj0[p] = jForces.delta_F[0]; fj1[p] = jForces.delta_F[1]; fj2[p] = jForces.delta_F[2];
-        tj0[p] = jForces.delta_torque[0]; tj1[p] = jForces.delta_torque[1]; tj2[p] = jForces.delta_torque[2];
-    }
 };
 
 // What the tangential lane needs of a contact: its normal, relative tangential velocity, contact
@@ -225,20 +231,28 @@ void tangentialContacts(ContactBlock &b, double dt)
     for (int p = 0; p < n; ++p) tangentialLane<UPDATE_HISTORY>(b, p, storedContact(b, p), dt);
 }
 
-// The forces of the pairs on the gap that a cohesion model pulls together, kept until the block
-// is applied, and the order of all the block's pairs in the neighbour list: a grain's forces are
-// summed in that order.
-struct GapForces {
-    static const int kSize = ContactBlock::kSize;
+// The pairs on the gap (not touching, within LIGGGHTS' contact distance) that a cohesion model
+// may pull together: what the model reads of them, its bond's constants for a model's gap lanes
+// (cohesion_lanes.h), and the forces, kept until the block is applied in the list's order.
+struct GapBlock : PairForces<ContactBlock::kSize> {
     int n;
-    int i[kSize], j[kSize];
-    double delta[kSize][3];
-    LIGGGHTS::ContactModels::ForceData iForces[kSize], jForces[kSize];
+    double d0[kSize], d1[kSize], d2[kSize], rsq[kSize], radi[kSize], radj[kSize], radsum[kSize];
+    double vr1[kSize], vr2[kSize], vr3[kSize];  // v_i - v_j
+    // The bond's constants, from the contact history (Willett: f_max, 1/length, s_crit).
+    double bondForce[kSize], bondInvLength[kSize], bondRange[kSize];
+    // Whether the pair has a force (the model's has_force_update), and whether the lanes did the
+    // pair (1) or the model must (0).
+    int hasForce[kSize], byLane[kSize];
+    int i[kSize], j[kSize], itype[kSize], jtype[kSize];
+    int *flags[kSize];
+    double *history[kSize];
 };
 
+// The order of the block's pairs and the gap's in the neighbour list: a grain's forces are
+// summed in that order.
 struct PairOrder {
     int n;
-    int entry[2 * ContactBlock::kSize];  // p >= 0: the block's pair p; ~g < 0: the gap's pair g
+    int entry[2 * ContactBlock::kSize];  // p >= 0: the block's pair p; ~q < 0: the gap's pair q
 };
 
 } // namespace Wetgran

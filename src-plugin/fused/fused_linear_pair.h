@@ -208,6 +208,12 @@ private:
             }
             if (updateHistory) tangentialContacts<true>(block, dt);
             else tangentialContacts<false>(block, dt);
+            GapBlock &gap = gap_;
+            lanes_.gap(gap, dt, neighbor->contactDistanceFactor - 1.0);
+            for (int q = 0; q < gap.n; ++q) {
+                if (!Lanes::ENABLED || !gap.byLane[q]) cohesionOfGapPair(sidata, q);
+                else if (gap.flags[q]) *gap.flags[q] |= LIGGGHTS::ContactModels::CONTACT_COHESION_MODEL;
+            }
         }
         ForceData iForces, jForces;
         // (Without cohesion there are no gap forces, and the order is the block's.)
@@ -215,8 +221,11 @@ private:
         for (int m = 0; m < entries; ++m) {
             const int p = HAS_COHESION ? order_.entry[m] : m;
             if (p < 0) {
-                const int g = ~p;
-                applyPair(pg, gap_.i[g], gap_.j[g], nlocal, newtonPair, gap_.delta[g], gap_.iForces[g], gap_.jForces[g]);
+                const int q = ~p;
+                if (!gap_.hasForce[q]) continue;
+                gap_.forcesOf(q, iForces, jForces);
+                const double delta[3] = {gap_.d0[q], gap_.d1[q], gap_.d2[q]};
+                applyPair(pg, gap_.i[q], gap_.j[q], nlocal, newtonPair, delta, iForces, jForces);
                 continue;
             }
             if (block.flags[p]) *block.flags[p] |= LIGGGHTS::ContactModels::CONTACT_TANGENTIAL_MODEL;
@@ -295,10 +304,25 @@ private:
         b.Fn[p] = sidata.Fn;  // a cohesion model may add to it (tangential_reduce)
     }
 
+    // The cohesion model's surfacesClose for the gap's pair q, handed the record LIGGGHTS' loop
+    // fills for a pair on the gap.
+    void cohesionOfGapPair(SurfacesIntersectData &sidata, int q)
+    {
+        GapBlock &g = gap_;
+        const double delta[3] = {g.d0[q], g.d1[q], g.d2[q]};
+        describePair(sidata, g.i[q], g.j[q], g.radi[q], g.radj[q], g.radsum[q], g.rsq[q], delta, g.flags[q],
+                     g.history[q], g.itype[q], g.jtype[q]);
+        ForceData iForces, jForces;
+        sidata.has_force_update = false;
+        Access::cohesion(generic_).surfacesClose(sidata, iForces, jForces);
+        g.setForces(q, iForces, jForces);
+        g.hasForce[q] = sidata.has_force_update;
+    }
+
     Generic generic_;
     ContactBlock block_;
     Lanes lanes_;
-    GapForces gap_;
+    GapBlock gap_;
     PairOrder order_;
     bool fused_;
     bool announced_;
@@ -388,16 +412,10 @@ void FusedLinearPair<Access>::fusedPass(LAMMPS_NS::PairGran *pg, int eflag, int 
             int *const flags = flagsOfI ? &flagsOfI[jj] : NULL;
             double *const history = historyOfI ? &historyOfI[dnum * jj] : NULL;
             if (!touching) {
-                // On the gap within the contact distance: normal, cohesion and tangential models'
-                // surfacesClose (only a cohesion model applies a force here; it is applied with
-                // the block, in the list's order).
-                if (HAS_COHESION)
-                    describePair(sidata, i, j, radi, radj, radsum, rsq, delta, flags, history, itype, jtype);
-                iForces.reset();
-                jForces.reset();
+                // On the gap within the contact distance: the normal and tangential models'
+                // surfacesClose here; a cohesion model's (the only one with a force here) with the
+                // block, the pair's force applied in the list's order.
                 if (flags) *flags |= CONTACT_NORMAL_MODEL;
-                sidata.has_force_update = false;
-                if (HAS_COHESION) cohesion.surfacesClose(sidata, iForces, jForces);
                 if (flags) *flags &= ~CONTACT_TANGENTIAL_MODEL;
                 if (history) {
                     double *const shear = &history[shearOffset];
@@ -405,17 +423,29 @@ void FusedLinearPair<Access>::fusedPass(LAMMPS_NS::PairGran *pg, int eflag, int 
                     shear[1] = 0.0;
                     shear[2] = 0.0;
                 }
-                if (HAS_COHESION && sidata.has_force_update) {
-                    const int g = gap_.n++;
-                    gap_.i[g] = i;
-                    gap_.j[g] = j;
-                    gap_.delta[g][0] = delta[0];
-                    gap_.delta[g][1] = delta[1];
-                    gap_.delta[g][2] = delta[2];
-                    gap_.iForces[g] = iForces;
-                    gap_.jForces[g] = jForces;
-                    order_.entry[order_.n++] = ~g;
-                    if (gap_.n == GapForces::kSize) flushBlock(pg, sidata, nlocal, newtonPair, dt, updateHistory, limitForce);
+                if (HAS_COHESION && !lanes_.gatherGap(gap_, gap_.n, history)) {
+                    if (flags) *flags &= ~CONTACT_COHESION_MODEL;  // all its surfacesClose would do
+                } else if (HAS_COHESION) {
+                    GapBlock &g = gap_;
+                    const int q = g.n;
+                    g.d0[q] = delta[0];
+                    g.d1[q] = delta[1];
+                    g.d2[q] = delta[2];
+                    g.rsq[q] = rsq;
+                    g.radi[q] = radi;
+                    g.radj[q] = radj;
+                    g.radsum[q] = radsum;
+                    g.vr1[q] = v[i][0] - v[j][0];
+                    g.vr2[q] = v[i][1] - v[j][1];
+                    g.vr3[q] = v[i][2] - v[j][2];
+                    g.i[q] = i;
+                    g.j[q] = j;
+                    g.itype[q] = itype;
+                    g.jtype[q] = jtype;
+                    g.flags[q] = flags;
+                    g.history[q] = history;
+                    order_.entry[order_.n++] = ~q;
+                    if (++g.n == GapBlock::kSize) flushBlock(pg, sidata, nlocal, newtonPair, dt, updateHistory, limitForce);
                 }
                 continue;
             }

@@ -11,8 +11,11 @@
 
 #include "fused/cohesion_lanes.h"
 #include "fused/contact_block.h"
+#include "laws/willett.h"
+#include "willett_bridge_force.h"
 
 using Wetgran::ContactBlock;
+using Wetgran::GapBlock;
 
 namespace {
 
@@ -255,6 +258,105 @@ TEST(WillettLanes, BridgedPairsPullWithFmaxAndTheRestGoToTheModel)
     }
     EXPECT_FALSE(b.byLane[3]);  // the event goes to the model
     EXPECT_GT(byLane, b.n / 2);
+}
+
+// Bridges on the gap: the lanes' force is the model's own (willettGapForce, the code its
+// surfacesClose runs), bit for bit, times the normal; the pairs the lanes leave to the model are
+// exactly those where the model does more than eq. 7: a possible exit from contact in this step,
+// a rupture, a step too long for the contact distance. A pair without a bridge is dropped as the
+// block is filled.
+TEST(WillettLanes, GapBridgesPullWithEquation7AndEventsGoToTheModel)
+{
+    const double dt = 1.6e-5, reach = 0.35;  // LIGGGHTS' contact distance factor 1.35
+    std::mt19937 rng(15485863u);
+    std::uniform_real_distribution<double> u(-1.0, 1.0), radius(0.7e-3, 1.5e-3), gapShare(0.0, 1.15);
+    static GapBlock g;
+    g.n = 0;
+    const int n = 96;
+    std::vector<double> history(4 * n);
+    std::vector<int> flags(n, 0);
+    std::vector<wetgran::laws::WillettBridge> bridges(n);
+    std::vector<int> slot(n, -1);
+    Wetgran::WillettLanes lanes;
+    lanes.connect(WillettSettings{0, true, false});
+    for (int p = 0; p < n; ++p) {
+        const double radi = radius(rng), radj = radius(rng);
+        const wetgran::laws::WillettBridge bridge = wetgran::laws::willettBridge(
+            wetgran::laws::willettEffectiveRadius(radi, radj), 4.2e-11, 0.02, 20.0 * M_PI / 180.0);
+        bridges[p] = bridge;
+        double *h = &history[4 * p];
+        h[0] = p % 7 == 0 ? 0.0 : 1.0;  // one in seven has no bridge
+        h[1] = bridge.fmax;
+        h[2] = bridge.invLength;
+        h[3] = bridge.sCrit;
+        double dir[3] = {u(rng), u(rng), u(rng)};
+        const double len = std::sqrt(dot(dir, dir));
+        // Gaps from contact to past s_crit; one in eleven just off contact, moving out fast enough
+        // to have left it in this step; one in thirteen near s_crit, moving in a step farther
+        // than the contact distance reaches beyond s_crit (but less than its gap).
+        const double margin = reach * (radi + radj) - bridge.sCrit;
+        const double s = p % 11 == 0 ? 1e-8 : p % 13 == 0 ? 0.95 * bridge.sCrit : gapShare(rng) * bridge.sCrit;
+        const double speed = p % 11 == 0 ? 0.01 : p % 13 == 0 ? 0.5 * (margin + s) / dt / std::sqrt(3.0) : 0.05;
+        const int q = g.n;
+        if (!lanes.gatherGap(g, q, h)) continue;
+        slot[p] = q;
+        for (int k = 0; k < 3; ++k) {
+            const double e = dir[k] / len;
+            (k == 0 ? g.d0 : k == 1 ? g.d1 : g.d2)[q] = e * (radi + radj + s);
+            (k == 0 ? g.vr1 : k == 1 ? g.vr2 : g.vr3)[q] = speed * (p % 11 == 0 ? e : p % 13 == 0 ? 1.0 : u(rng));
+        }
+        g.rsq[q] = g.d0[q] * g.d0[q] + g.d1[q] * g.d1[q] + g.d2[q] * g.d2[q];
+        g.radi[q] = radi;
+        g.radj[q] = radj;
+        g.radsum[q] = radi + radj;
+        g.flags[q] = &flags[p];
+        g.history[q] = h;
+        ++g.n;
+    }
+    lanes.gap(g, dt, reach);
+    int byLane = 0, events = 0, ruptures = 0, tooFast = 0;
+    for (int p = 0; p < n; ++p) {
+        EXPECT_EQ(slot[p] < 0, p % 7 == 0) << "pair " << p;
+        if (slot[p] < 0) continue;
+        const int q = slot[p];
+        LIGGGHTS::ContactModels::SurfacesCloseData data;
+        const double delta[3] = {g.d0[q], g.d1[q], g.d2[q]};
+        double vi[3] = {g.vr1[q], g.vr2[q], g.vr3[q]}, vj[3] = {0.0, 0.0, 0.0};
+        for (int k = 0; k < 3; ++k) data.delta[k] = delta[k];
+        data.v_i = vi;
+        data.v_j = vj;
+        data.radsum = g.radsum[q];
+        data.rsq = g.rsq[q];
+        const double r = std::sqrt(g.rsq[q]), s = r - g.radsum[q];
+        bool ruptured;
+        const double fn = wetgran::willettGapForce(data, bridges[p], s, true, dt, ruptured);
+        double step2 = 0.0, before;
+        for (int k = 0; k < 3; ++k) step2 += vi[k] * dt * vi[k] * dt;
+        const bool event = wetgran::laws::previousGapNear(delta, vi, vj, dt, g.radsum[q], s, 0.0, before);
+        const double margin = reach * g.radsum[q] - bridges[p].sCrit;
+        const bool fast = step2 > margin * margin;
+        const bool expectLane = !ruptured && !event && !fast;
+        EXPECT_EQ(g.byLane[q] != 0, expectLane) << "pair " << p;
+        EXPECT_EQ(g.hasForce[q] != 0, expectLane) << "pair " << p;
+        events += event && !ruptured;
+        ruptures += ruptured;
+        tooFast += fast && !ruptured && !event;
+        if (!expectLane) continue;
+        ++byLane;
+        EXPECT_EQ(fn, wetgran::laws::willettForce(bridges[p], s));  // eq. 7 on the gap
+        EXPECT_LT(fn, 0.0);
+        const double rinv = 1.0 / r;
+        EXPECT_EQ(g.fi0[q], fn * (delta[0] * rinv));
+        EXPECT_EQ(g.fi2[q], fn * (delta[2] * rinv));
+        EXPECT_EQ(g.fj1[q], 0.0 - fn * (delta[1] * rinv));
+        EXPECT_EQ(g.ti0[q], 0.0);
+        EXPECT_EQ(g.tj2[q], 0.0);
+    }
+    // Every kind of pair occurs, and most bridges are done by the lanes.
+    EXPECT_GT(events, 0);
+    EXPECT_GT(ruptures, 0);
+    EXPECT_GT(tooFast, 0);
+    EXPECT_GT(byLane, n / 2);
 }
 
 } // namespace

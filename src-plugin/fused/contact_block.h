@@ -51,12 +51,36 @@ struct PairForces {
     }
 };
 
-// The touching pairs of a pass; their outputs are PairForces'.
-struct ContactBlock : PairForces<128> {
-    int n;
-    // Inputs, gathered per pair.
+// Where a pair of a block is and how it moves, gathered as the neighbour list is read.
+template <int SIZE>
+struct PairGeometry : PairForces<SIZE> {
+    static const int kSize = SIZE;
     double d0[kSize], d1[kSize], d2[kSize], rsq[kSize], radi[kSize], radj[kSize], radsum[kSize];
-    double vr1[kSize], vr2[kSize], vr3[kSize];
+    double vr1[kSize], vr2[kSize], vr3[kSize];  // v_i - v_j
+    int i[kSize], j[kSize];
+
+    WETGRAN_LANE void putPair(int p, int gi, int gj, const double *delta, double rsqOf, double radiOf, double radjOf,
+                              double radsumOf, const double *vi, const double *vj)
+    {
+        d0[p] = delta[0];
+        d1[p] = delta[1];
+        d2[p] = delta[2];
+        rsq[p] = rsqOf;
+        radi[p] = radiOf;
+        radj[p] = radjOf;
+        radsum[p] = radsumOf;
+        vr1[p] = vi[0] - vj[0];
+        vr2[p] = vi[1] - vj[1];
+        vr3[p] = vi[2] - vj[2];
+        i[p] = gi;
+        j[p] = gj;
+    }
+};
+
+// The touching pairs of a pass; their outputs are PairForces'.
+struct ContactBlock : PairGeometry<128> {
+    int n;
+    // Inputs, gathered per pair (and PairGeometry's).
     double wi0[kSize], wi1[kSize], wi2[kSize], wj0[kSize], wj1[kSize], wj2[kSize];
     double kn[kSize], kt[kSize], gamman[kSize], gammat[kSize], mu[kSize];
     // The tangential spring's elongation: read from the contact history, written back.
@@ -69,8 +93,8 @@ struct ContactBlock : PairForces<128> {
     // force from the history, and which pairs the lanes did (1) or the model must do (0).
     double bond[kSize], bondForce[kSize];
     int byLane[kSize];
-    // Where each pair goes back to.
-    int i[kSize], j[kSize], itype[kSize], jtype[kSize];
+    // Where each pair goes back to (and PairGeometry's i, j).
+    int itype[kSize], jtype[kSize];
     int *flags[kSize];
     double *history[kSize];
     double *shear[kSize];
@@ -234,16 +258,14 @@ void tangentialContacts(ContactBlock &b, double dt)
 // The pairs on the gap (not touching, within LIGGGHTS' contact distance) that a cohesion model
 // may pull together: what the model reads of them, its bond's constants for a model's gap lanes
 // (cohesion_lanes.h), and the forces, kept until the block is applied in the list's order.
-struct GapBlock : PairForces<ContactBlock::kSize> {
+struct GapBlock : PairGeometry<ContactBlock::kSize> {
     int n;
-    double d0[kSize], d1[kSize], d2[kSize], rsq[kSize], radi[kSize], radj[kSize], radsum[kSize];
-    double vr1[kSize], vr2[kSize], vr3[kSize];  // v_i - v_j
     // The bond's constants, from the contact history (Willett: f_max, 1/length, s_crit).
     double bondForce[kSize], bondInvLength[kSize], bondRange[kSize];
     // Whether the pair has a force (the model's has_force_update), and whether the lanes did the
     // pair (1) or the model must (0).
     int hasForce[kSize], byLane[kSize];
-    int i[kSize], j[kSize], itype[kSize], jtype[kSize];
+    int itype[kSize], jtype[kSize];
     int *flags[kSize];
     double *history[kSize];
 };

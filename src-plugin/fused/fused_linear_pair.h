@@ -428,18 +428,7 @@ void FusedLinearPair<Access>::fusedPass(LAMMPS_NS::PairGran *pg, int eflag, int 
                 } else if (HAS_COHESION) {
                     GapBlock &g = gap_;
                     const int q = g.n;
-                    g.d0[q] = delta[0];
-                    g.d1[q] = delta[1];
-                    g.d2[q] = delta[2];
-                    g.rsq[q] = rsq;
-                    g.radi[q] = radi;
-                    g.radj[q] = radj;
-                    g.radsum[q] = radsum;
-                    g.vr1[q] = v[i][0] - v[j][0];
-                    g.vr2[q] = v[i][1] - v[j][1];
-                    g.vr3[q] = v[i][2] - v[j][2];
-                    g.i[q] = i;
-                    g.j[q] = j;
+                    g.putPair(q, i, j, delta, rsq, radi, radj, radsum, v[i], v[j]);
                     g.itype[q] = itype;
                     g.jtype[q] = jtype;
                     g.flags[q] = flags;
@@ -469,16 +458,7 @@ void FusedLinearPair<Access>::fusedPass(LAMMPS_NS::PairGran *pg, int eflag, int 
                 gammat = meff * gammat;
             }
             if (!tangentialDamping) gammat = 0.0;
-            b.d0[p] = delta[0];
-            b.d1[p] = delta[1];
-            b.d2[p] = delta[2];
-            b.rsq[p] = rsq;
-            b.radi[p] = radi;
-            b.radj[p] = radj;
-            b.radsum[p] = radsum;
-            b.vr1[p] = v[i][0] - v[j][0];
-            b.vr2[p] = v[i][1] - v[j][1];
-            b.vr3[p] = v[i][2] - v[j][2];
+            b.putPair(p, i, j, delta, rsq, radi, radj, radsum, v[i], v[j]);
             b.wi0[p] = omega[i][0];
             b.wi1[p] = omega[i][1];
             b.wi2[p] = omega[i][2];
@@ -496,8 +476,6 @@ void FusedLinearPair<Access>::fusedPass(LAMMPS_NS::PairGran *pg, int eflag, int 
             b.sh2[p] = shear[2];
             b.shear[p] = shear;
             b.flags[p] = flags;
-            b.i[p] = i;
-            b.j[p] = j;
             if (HAS_COHESION) {
                 b.history[p] = history;
                 lanes_.gather(b, p, history);

@@ -57,18 +57,35 @@ def pids_matching(pattern):
     return [int(p) for p in out if int(p) != os.getpid()]
 
 
+def log_pause(log, what):
+    """Appends "<epoch> stop|cont" to `log` (read by splitbottom_runs.read_pause_log); nothing
+    without a log."""
+    if log:
+        with open(log, "a") as f:
+            f.write("{:.1f} {}\n".format(time.time(), what))
+
+
+def signal_all(pids, sig):
+    """Sends sig to every pid still there."""
+    for pid in pids:
+        try:
+            os.kill(pid, sig)
+        except ProcessLookupError:
+            pass
+
+
 @contextlib.contextmanager
-def paused(pattern):
+def paused(pattern, log=None):
     """Stops (SIGSTOP) the processes matching `pattern` for the block and lets them go on
-    (SIGCONT) after it, also on error; nothing when `pattern` is empty."""
+    (SIGCONT) after it, also on error; nothing when `pattern` is empty. With a log, says when
+    (log_pause), so that a long run's times can leave the pause out (bench/paper_cost.py)."""
     stopped = pids_matching(pattern)
     try:
-        for pid in stopped:
-            os.kill(pid, signal.SIGSTOP)
+        signal_all(stopped, signal.SIGSTOP)
+        if stopped:
+            log_pause(log, "stop")
         yield stopped
     finally:
-        for pid in stopped:
-            try:
-                os.kill(pid, signal.SIGCONT)
-            except ProcessLookupError:
-                pass
+        signal_all(stopped, signal.SIGCONT)
+        if stopped:
+            log_pause(log, "cont")

@@ -92,7 +92,7 @@ def main(argv=None):
                 for model, path in (("dry", args.dry), ("willett", args.willett))}
     rows = []
     for k in range(args.rounds):
-        with benchmeta.paused(args.pause):
+        with benchmeta.paused(args.pause, args.pause_log):
             for nprocs in args.nprocs:
                 rows += run_round(args, k, nprocs, restarts)
     neighlist_cost.write_results(args, rows, ratios, started)

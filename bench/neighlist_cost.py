@@ -94,7 +94,7 @@ def run_rounds(args, variants, restarts, same_pairs):
     rows = []
     for k in range(args.rounds):
         ranks = args.nprocs if k % 2 == 0 else args.nprocs[::-1]
-        with benchmeta.paused(args.pause):
+        with benchmeta.paused(args.pause, args.pause_log):
             for n in ranks:
                 for name, model, deck_vars in (variants if k % 2 == 0 else variants[::-1]):
                     restart = os.path.abspath(restarts[model]) if restarts[model] else None
@@ -137,6 +137,7 @@ def add_start_options(p):
     p.add_argument("--rounds", type=int, default=3)
     p.add_argument("--nprocs", type=int, nargs="+", default=[1, 2])
     p.add_argument("--pause", help="pgrep -f pattern of processes to stop during each round")
+    p.add_argument("--pause-log", help="say there when they were stopped (for bench/paper_cost.py --pause-log)")
 
 
 def check_start_options(p, args):

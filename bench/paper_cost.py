@@ -18,7 +18,9 @@ nothing but the pair style and the integration).
     /usr/bin/python3 bench/paper_cost.py --runs /var/tmp/wetgran/paper45 --add   # more runs, the rows kept
 
 wall_min is what bench/paper.py timed of a finished run's LIGGGHTS (the sum over its attempts):
-filling and shear as they ran, on a quiet machine or not.
+filling and shear as they ran, on a quiet machine or not. With --pause-log (the log that
+bench/pause_runs.py keeps when it stops a run for a build or a benchmark and lets it go on), the
+times the run was stopped are left out of every loop and of wall_min.
 
 Writes bench/results/paper_cost.csv, paper_cost.png and paper_cost.meta.json.
 """
@@ -52,18 +54,19 @@ def run_logs(work):
     return attempts + ([last] if os.path.exists(last) else [])
 
 
-def fill_and_parts(logs):
+def fill_and_parts(logs, pauses=None):
     """(fill seconds, fill steps, [(seconds, steps, grains) of each shear part]) over the attempts;
-    the fill is the loops before the shear stage of the attempt that filled."""
+    the fill is the loops before the shear stage of the attempt that filled. With pauses
+    (splitbottom_runs.read_pause_log), the seconds the run was not stopped."""
     fill_s, fill_steps, parts = 0.0, 0, []
     for log in logs:
         text = open(log, errors="replace").read()
         shear = text.find("in.splitbottom: shearing")
         if "in.splitbottom: filling" in text:
-            filled = splitbottom_runs.loops(text[:shear] if shear >= 0 else text)
+            filled = splitbottom_runs.loops(text[:shear] if shear >= 0 else text, pauses)
             fill_s += sum(s for s, _, _ in filled)
             fill_steps += sum(n for _, n, _ in filled)
-        parts += splitbottom_runs.shear_loops(text)
+        parts += splitbottom_runs.shear_loops(text, pauses)
     return fill_s, fill_steps, parts
 
 
@@ -87,14 +90,17 @@ def floor_rate(shear_speed_csv, nprocs, model):
     return float(rate.get("stock binary", np.nan)), float(rate.get("ours", np.nan))
 
 
-def run_row(out, work, shear_speed_csv, nprocs, label):
-    """The run's costs, or None when its logs hold no shear part yet."""
-    fill_s, fill_steps, parts = fill_and_parts(run_logs(work))
+def run_row(out, work, shear_speed_csv, nprocs, label, pauses=None):
+    """The run's costs, or None when its logs hold no shear part yet; the times the run was
+    stopped (pauses) left out."""
+    fill_s, fill_steps, parts = fill_and_parts(run_logs(work), pauses)
     if not parts:
         return None
     info = json.load(open(os.path.join(out, "run_info.json")))
     attempts = os.path.join(work, "attempts.json")
-    walls = [a.get("wall_s") for a in json.load(open(attempts))] if os.path.exists(attempts) else [None]
+    walls = [a["wall_s"] - splitbottom_runs.paused_within(pauses or [], a["start"], a["start"] + a["wall_s"])
+             if a.get("wall_s") is not None else None
+             for a in json.load(open(attempts))] if os.path.exists(attempts) else [None]
     rates = [n * g / s for s, n, g in parts if s > 0]
     steps_total = round(info["t_shear"] / info["dt"])
     grains = parts[-1][2]
@@ -163,6 +169,8 @@ def main(argv=None):
     p.add_argument("--runs", nargs="+", required=True, help="run directories of bench/paper.py (--runs)")
     p.add_argument("--fill-log", action="append", default=[],
                    help="the log of a filling made apart: it gives the fill of the runs at its step that have none")
+    p.add_argument("--pause-log", help="when the runs were stopped (bench/pause_runs.py's log): left out of "
+                                        "their times")
     p.add_argument("--nprocs", type=int, default=2)
     p.add_argument("--shear-speed", default=os.path.join(ROOT, "bench", "results", "shear_speed_paper.csv"))
     p.add_argument("--out", default=os.path.join(ROOT, "bench", "results"))
@@ -170,13 +178,14 @@ def main(argv=None):
                    help="keep the rows of OUT/paper_cost.csv of other runs (whose logs may be gone)")
     args = p.parse_args(argv)
     started = time.time()
+    pauses = splitbottom_runs.read_pause_log(args.pause_log) if args.pause_log else None
     rows = []
     for runs in args.runs:
         for info in sorted(glob.glob(os.path.join(runs, "paper", "*", "run_info.json"))):
             out = os.path.dirname(info)
             if os.path.isdir(out + "_work"):
                 label = os.path.relpath(out, os.path.dirname(os.path.abspath(runs)))
-                row = run_row(out, out + "_work", args.shear_speed, args.nprocs, label)
+                row = run_row(out, out + "_work", args.shear_speed, args.nprocs, label, pauses)
                 rows += [row] if row else []
     if not rows:
         raise SystemExit("paper_cost: no paper-scene run in {}".format(", ".join(args.runs)))

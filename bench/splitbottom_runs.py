@@ -4,6 +4,7 @@ import math
 import os
 import re
 import sys
+import time
 
 import pandas as pd
 
@@ -13,7 +14,8 @@ import run_cases  # noqa: E402
 
 INPUTS = os.path.join(ROOT, "inputs")
 DECK = os.path.join(INPUTS, "in.splitbottom")
-LOOP = re.compile(r"Loop time of ([\d.e+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
+LOOP = re.compile(r"Loop time of ([\d.e+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms"
+                  r"(?:, finish time ([^\n]+))?")
 TIMESTEP = re.compile(r"^timestep ([\d.e+-]+)\s*$", re.M)  # the deck's `timestep` commands, echoed
 
 
@@ -33,24 +35,54 @@ def read_packing(path):
     return pd.DataFrame(values, columns=["id", "type", "diameter", "density", "x", "y", "z"]), zlo
 
 
-def loops(text):
-    """(seconds, steps, atoms) of each `run` in LIGGGHTS' output."""
-    return [(float(t), int(s), int(n)) for t, _, s, n in LOOP.findall(text)]
+def read_pause_log(path):
+    """[(stopped, resumed)] epoch seconds of the pauses in a log of lines "<epoch> stop|cont"
+    (bench/pause_runs.py, benchmeta.paused with a log); a stop without its cont lasts until now."""
+    pauses, stopped = [], None
+    for line in open(path):
+        words = line.split()
+        if len(words) == 2 and words[1] == "stop" and stopped is None:
+            stopped = float(words[0])
+        elif len(words) == 2 and words[1] == "cont" and stopped is not None:
+            pauses.append((stopped, float(words[0])))
+            stopped = None
+    return pauses + ([(stopped, time.time())] if stopped is not None else [])
 
 
-def shear_loops(text):
+def paused_within(pauses, start, end):
+    """Seconds of the pauses that fall in [start, end]."""
+    return sum(max(0.0, min(end, b) - max(start, a)) for a, b in pauses)
+
+
+def loop_seconds(seconds, finish, pauses):
+    """A loop's time without the pauses that fell in it (LIGGGHTS prints when it finished, to the
+    second, in this machine's time zone)."""
+    seconds = float(seconds)
+    if not pauses or not finish:
+        return seconds
+    end = time.mktime(time.strptime(finish.strip(), "%a %b %d %H:%M:%S %Y"))
+    return seconds - paused_within(pauses, end - seconds, end)
+
+
+def loops(text, pauses=None):
+    """(seconds, steps, atoms) of each `run` in LIGGGHTS' output; with pauses (read_pause_log),
+    the seconds the run was not stopped."""
+    return [(loop_seconds(t, finish, pauses), int(s), int(n)) for t, _, s, n, finish in LOOP.findall(text)]
+
+
+def shear_loops(text, pauses=None):
     """(seconds, steps, atoms) of the deck's shear-stage runs (one per part when the stage writes
-    restart files). A part that LIGGGHTS ended early on a signal (it writes a "Forced restart"
-    and stops, and its loop line still names the steps it was asked for) is left out: its steps
-    are run again from the last restart file."""
+    restart files), as loops() gives them. A part that LIGGGHTS ended early on a signal (it writes
+    a "Forced restart" and stops, and its loop line still names the steps it was asked for) is
+    left out: its steps are run again from the last restart file."""
     start = text.find("in.splitbottom: shearing")
     if start < 0:
         return []
     parts, previous = [], start
     for match in LOOP.finditer(text, start):
         if "Forced restart written" not in text[previous:match.start()]:
-            seconds, _, steps, atoms = match.groups()
-            parts.append((float(seconds), int(steps), int(atoms)))
+            seconds, _, steps, atoms, finish = match.groups()
+            parts.append((loop_seconds(seconds, finish, pauses), int(steps), int(atoms)))
         previous = match.end()
     return parts
 

@@ -203,6 +203,75 @@ def test_paper_cost_takes_the_filling_of_a_log_made_apart(tmp_path):
     assert np.isnan(table.loc["willett_42nl", "fill_min"])
 
 
+def test_paper_cost_leaves_the_pauses_out(tmp_path):
+    """--pause-log: a run stopped for 30 s in a fill loop and 40 s in its shear part (the log of
+    bench/pause_runs.py) has those seconds left out of the loops, and of its wall time; a pause
+    outside every loop changes no loop."""
+    import paper_cost
+
+    def finish(epoch):
+        return time.strftime("%a %b %d %H:%M:%S %Y", time.localtime(epoch))
+
+    def line(seconds, steps, end):
+        return "Loop time of {} on 2 procs for {} steps with 1000 atoms, finish time {}\n".format(
+            seconds, steps, finish(end))
+    t0 = 1.8e9
+    out = tmp_path / "runs" / "paper" / "dry_s15485863"
+    work = tmp_path / "runs" / "paper" / "dry_s15485863_work"
+    out.mkdir(parents=True)
+    work.mkdir()
+    (out / "run_info.json").write_text(json.dumps({"model": "dry", "dt": 1e-5, "t_shear": 1.0, "density": 2000,
+                                                   "r_min": 0.733e-3, "kn": 100, "gamma_n": 2e-3}))
+    # Fill loops [t0, t0+60], [t0+60, t0+120]; shear part [t0+200, t0+300].
+    (work / "log.liggghts").write_text("in.splitbottom: filling 1000 grains\n" + line(60, 3000, t0 + 60)
+                                       + line(60, 3000, t0 + 120) + "in.splitbottom: shearing\n"
+                                       + line(100, 100000, t0 + 300))
+    (work / "attempts.json").write_text(json.dumps([{"start": t0, "wall_s": 310.0}]))
+    pauses = tmp_path / "pauses.log"
+    pauses.write_text("{} stop\n{} cont\n{} stop\n{} cont\n{} stop\n{} cont\n".format(
+        t0 + 80, t0 + 110, t0 + 150, t0 + 160, t0 + 250, t0 + 290))
+    speed = tmp_path / "shear_speed.csv"
+    speed.write_text("round,where,build,model,nprocs,seconds,steps,grains,grain_steps_per_s\n"
+                     "0,stock loop,stock binary,dry,2,1,1,1,4e6\n0,stock loop,ours,dry,2,1,1,1,5e6\n")
+    paper_cost.main(["--runs", str(tmp_path / "runs"), "--shear-speed", str(speed), "--out", str(tmp_path),
+                     "--pause-log", str(pauses)])
+    row = pd.read_csv(tmp_path / "paper_cost.csv").iloc[0]
+    assert row["fill_min"] == pytest.approx(90 / 60)
+    assert row["part_rate_max"] == pytest.approx(1e8 / 60, rel=1e-3)
+    assert row["wall_min"] == pytest.approx((310 - 30 - 10 - 40) / 60, rel=1e-3)
+    paper_cost.main(["--runs", str(tmp_path / "runs"), "--shear-speed", str(speed), "--out", str(tmp_path)])
+    row = pd.read_csv(tmp_path / "paper_cost.csv").iloc[0]
+    assert row["fill_min"] == pytest.approx(2.0) and row["wall_min"] == pytest.approx(310 / 60, rel=1e-3)
+
+
+def test_pause_runs_stops_a_process_and_logs_when(tmp_path):
+    """bench/pause_runs.py stop/cont: the process is stopped, then runs again, and the log reads
+    as one pause; benchmeta.paused with a log says the same."""
+    import subprocess
+    import benchmeta
+    import pause_runs
+    marker = "sleep 27.1828"
+    proc = subprocess.Popen(marker.split())
+    log = tmp_path / "pauses.log"
+    try:
+        pause_runs.main(["stop", marker, "--log", str(log)])
+        for _ in range(100):
+            if open("/proc/{}/stat".format(proc.pid)).read().split(")")[1].split()[0] == "T":
+                break
+            time.sleep(0.01)
+        assert open("/proc/{}/stat".format(proc.pid)).read().split(")")[1].split()[0] == "T"
+        pause_runs.main(["cont", marker, "--log", str(log)])
+        with benchmeta.paused(marker, str(log)):
+            pass
+        pauses = splitbottom_runs.read_pause_log(str(log))
+        assert len(pauses) == 2 and all(0 <= b - a < 60 for a, b in pauses)
+    finally:
+        proc.kill()
+        proc.wait()
+    with pytest.raises(SystemExit):
+        pause_runs.main(["stop", "no such process 3.14159", "--log", str(log)])
+
+
 def test_rank_scaling_ratios_per_round():
     """bench/rank_scaling.py: the speed-up is the 2-rank rate over the 1-rank rate of the same case
     and round; a model's cost over dry is dry's rate over the model's on the same ranks."""

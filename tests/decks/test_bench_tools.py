@@ -141,9 +141,21 @@ def test_one_seed_difference_judged_by_another_series_scatter():
     assert rows["c_Pa"]["within_scatter"] != rows["c_Pa"]["within_scatter"]  # NaN: no yardstick
 
 
-def loop_line(seconds, steps, atoms):
-    return "Loop time of {} on 2 procs for {} steps with {} atoms, finish time Tue Dec 15 10:30:17 2026\n".format(
-        seconds, steps, atoms)
+def loop_line(seconds, steps, atoms, finish="Tue Dec 15 10:30:17 2026"):
+    return "Loop time of {} on 2 procs for {} steps with {} atoms, finish time {}\n".format(
+        seconds, steps, atoms, finish)
+
+
+def dry_paper_run(tmp_path, t_shear):
+    """The output and work directories of a dry paper-scene run of bench/paper.py, with its
+    run_info.json."""
+    out = tmp_path / "runs" / "paper" / "dry_s15485863"
+    work = tmp_path / "runs" / "paper" / "dry_s15485863_work"
+    out.mkdir(parents=True)
+    work.mkdir()
+    (out / "run_info.json").write_text(json.dumps({"model": "dry", "dt": 1e-5, "t_shear": t_shear, "density": 2000,
+                                                   "r_min": 0.733e-3, "kn": 100, "gamma_n": 2e-3}))
+    return out, work
 
 
 def test_paper_cost_from_the_logs_of_a_resumed_run(tmp_path):
@@ -152,12 +164,7 @@ def test_paper_cost_from_the_logs_of_a_resumed_run(tmp_path):
     shear, the parts' rates are grain-steps over seconds, and the floor is the planned steps at
     the stock loop's rate."""
     import paper_cost
-    out = tmp_path / "runs" / "paper" / "dry_s15485863"
-    work = tmp_path / "runs" / "paper" / "dry_s15485863_work"
-    out.mkdir(parents=True)
-    work.mkdir()
-    (out / "run_info.json").write_text(json.dumps({"model": "dry", "dt": 1e-5, "t_shear": 2.0, "density": 2000,
-                                                   "r_min": 0.733e-3, "kn": 100, "gamma_n": 2e-3}))
+    out, work = dry_paper_run(tmp_path, 2.0)
     (work / "log.attempt0").write_text("in.splitbottom: filling 1000 grains\n" + loop_line(60, 3000, 1000)
                                        + loop_line(120, 3000, 1000) + "in.splitbottom: shearing\n"
                                        + loop_line(100, 100000, 1000))
@@ -213,15 +220,9 @@ def test_paper_cost_leaves_the_pauses_out(tmp_path):
         return time.strftime("%a %b %d %H:%M:%S %Y", time.localtime(epoch))
 
     def line(seconds, steps, end):
-        return "Loop time of {} on 2 procs for {} steps with 1000 atoms, finish time {}\n".format(
-            seconds, steps, finish(end))
+        return loop_line(seconds, steps, 1000, finish(end))
     t0 = 1.8e9
-    out = tmp_path / "runs" / "paper" / "dry_s15485863"
-    work = tmp_path / "runs" / "paper" / "dry_s15485863_work"
-    out.mkdir(parents=True)
-    work.mkdir()
-    (out / "run_info.json").write_text(json.dumps({"model": "dry", "dt": 1e-5, "t_shear": 1.0, "density": 2000,
-                                                   "r_min": 0.733e-3, "kn": 100, "gamma_n": 2e-3}))
+    out, work = dry_paper_run(tmp_path, 1.0)
     # Fill loops [t0, t0+60], [t0+60, t0+120]; shear part [t0+200, t0+300].
     (work / "log.liggghts").write_text("in.splitbottom: filling 1000 grains\n" + line(60, 3000, t0 + 60)
                                        + line(60, 3000, t0 + 120) + "in.splitbottom: shearing\n"

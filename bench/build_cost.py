@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Study 21: one build of this package against another (e.g. a change to the fused pair loop
-against the commit before it), dry and Willett 42 nl, each resumed from the same restart file of
+against the commit before it; or one deck against another, --inputs-a/--inputs-b), dry and Willett 42 nl, each resumed from the same restart file of
 its run in steady shear (or both from a settled packing), in interleaved rounds (the order
 rotated every round) on each number of ranks. Per round and number of ranks: each model's
 speed-up of build B over build A and Willett over dry with each; the medians over the rounds. Both builds must give the same trajectory when the change keeps the
@@ -57,6 +57,9 @@ def run_round(args, k, nprocs, restarts):
         os.sched_setaffinity(0, {args.core})
     for build, model in variants[k % len(variants):] + variants[:k % len(variants)]:
         model_vars = dict(paper.BY_NAME["willett_42nl"].variables) if model == "willett" else {}
+        inputs = getattr(args, "inputs_" + build)
+        if inputs:
+            model_vars["here"] = os.path.abspath(inputs)
         row = neighlist_cost.timed_run(args, "{}_{}".format(build, model), model, model_vars, nprocs,
                                        restarts[model], liggghts=getattr(args, build))
         row.update(build=build, round=k)
@@ -74,6 +77,9 @@ def main(argv=None):
     p.add_argument("--a", required=True, help="LIGGGHTS executable of build A (the reference)")
     p.add_argument("--b", required=True, help="LIGGGHTS executable of build B (the change)")
     neighlist_cost.add_start_options(p)
+    p.add_argument("--inputs-a", help="the decks of build A (an inputs/ directory, e.g. of a git worktree; "
+                                       "default: this checkout's)")
+    p.add_argument("--inputs-b", help="the decks of build B (default: this checkout's)")
     p.add_argument("--core", type=int,
                    help="pin every run to this core (1 rank; with many short rounds, compare the "
                         "fastest runs: see bench/notes/build_cost_cohesion_blocks.md)")
@@ -87,6 +93,9 @@ def main(argv=None):
     for exe in (args.a, args.b):
         if not os.access(exe, os.X_OK):
             p.error("not an executable: {}".format(exe))
+    for inputs in (args.inputs_a, args.inputs_b):
+        if inputs and not os.path.isfile(os.path.join(inputs, "in.splitbottom")):
+            p.error("no in.splitbottom in {}".format(inputs))
     started = time.time()
     restarts = {model: os.path.abspath(path) if path else None
                 for model, path in (("dry", args.dry), ("willett", args.willett))}

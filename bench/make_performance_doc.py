@@ -117,6 +117,12 @@ STUDIES = [
      "in steady shear, 1 rank pinned to one core, fastest of 8 runs)", "build_cost_gap_lanes_fastest.csv", None, None),
     ("build_cost_vector512", "26b. The fused loop in 512-bit vectors against 256-bit (GCC's choice): not kept",
      "build_cost_vector512_fastest.csv", None, None),
+    ("build_cost_two_meshes_16", "27. Two mesh walls, one per motion, against four (demo quarter in steady shear, 1 rank "
+     "pinned to one core, fastest of 16 runs)", "build_cost_two_meshes_16_fastest.csv", None, None),
+    ("same_physics_two_meshes", "27b. The two mesh walls' physics on 2 ranks (demo quarter, 3 seeds, same packings)",
+     "same_physics_two_meshes.csv", None, None),
+    ("build_cost_two_meshes_quarter", "27c. The same at the paper's scale (paper quarter in steady shear, 2 ranks)",
+     "build_cost_two_meshes_quarter_ratios.csv", None, None),
 ]
 
 

@@ -91,6 +91,7 @@ def run(liggghts, work, variables, nprocs=1, on_line=None):
     """Runs the deck with -var NAME VALUE for each of `variables` (stops with the output's tail
     if LIGGGHTS fails); returns (output, [(seconds, steps, atoms) of each run command]).
     on_line: called with each line of LIGGGHTS' output as it comes."""
-    text = run_cases.run_deck(liggghts, DECK, dict({"here": INPUTS}, **variables), work, nprocs=nprocs,
-                              on_line=on_line).stdout
+    variables = dict({"here": INPUTS}, **variables)
+    deck = os.path.join(variables["here"], "in.splitbottom")  # the deck of those inputs (default DECK)
+    text = run_cases.run_deck(liggghts, deck, variables, work, nprocs=nprocs, on_line=on_line).stdout
     return text, loops(text)

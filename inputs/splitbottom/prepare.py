@@ -2,7 +2,8 @@
 """Called by in.splitbottom (LIGGGHTS `shell`) before anything runs: creates the output and
 packing directories, removes the dumps of an earlier run in the output directory (so that
 post-processing sees this run only), writes the cell's meshes for the filling stage (tall
-cylinders) and the shear stage, and ${OUT}/sector.in with the box and insertion planes of the
+cylinders) and the shear stage (the four parts, and the deck's two meshes made of them: static
+and rotating walls), and ${OUT}/sector.in with the box and insertion planes of the
 simulated part of the ring (the full ring, or a periodic sector [0, SECTOR) degrees). The
 meshes of a sector reach past its faces (mesh_overhang_deg); the rotating ones also back by the
 rotation of the run, F_ROT x T_SHEAR turns.
@@ -30,6 +31,9 @@ def mesh_overhang_deg(r_i, r_max):
 
 
 ROTATING_PARTS = ("outer_cylinder", "bottom_outer")
+# The deck's two meshes, one per motion: LIGGGHTS sweeps every local grain once per mesh and
+# step (its mesh contact store), whatever the mesh's size, so four parts cost twice two.
+WALL_MESHES = {"static_walls": ("inner_cylinder", "bottom_inner"), "rotating_walls": ROTATING_PARTS}
 
 
 def mesh_extents(sector, overhang, rotation):
@@ -41,6 +45,16 @@ def mesh_extents(sector, overhang, rotation):
     if sector + 2.0 * overhang + rotation >= 360.0:
         return static, None
     return static, (-overhang - rotation, sector + overhang)
+
+
+def write_wall_meshes(directory):
+    """static_walls.stl and rotating_walls.stl in `directory`: the STL parts there, each mesh's
+    parts as solids of one file in the order of WALL_MESHES (LIGGGHTS reads several solids)."""
+    for mesh, parts in WALL_MESHES.items():
+        with open(os.path.join(directory, mesh + ".stl"), "w") as out:
+            for part in parts:
+                with open(os.path.join(directory, part + ".stl")) as f:
+                    out.write(f.read())
 
 
 def write_sector_include(path, r_o, r_max, sector, packing):
@@ -87,6 +101,7 @@ def main(argv):
             meshes(rot_dir, height, rotating)
             for part in ROTATING_PARTS:
                 shutil.move(os.path.join(rot_dir, part + ".stl"), os.path.join(directory, part + ".stl"))
+        write_wall_meshes(directory)
     write_sector_include(os.path.join(out, "sector.in"), float(r_o), float(r_max), sector, packing)
 
 

@@ -108,3 +108,28 @@ def _stl_tokens(path):
         except ValueError:
             return word
     return [token(w) for w in open(path).read().split()]
+
+
+@pytest.mark.parametrize("sector", ["0", "90"], ids=["ring", "sector"])
+def test_prepare_writes_one_mesh_per_motion_of_the_parts_in_order(tmp_path, sector):
+    """splitbottom/prepare.py: static_walls.stl = inner cylinder + bottom disk and
+    rotating_walls.stl = outer cylinder + ring, each part a solid (facets in the part's order),
+    for both stages; in a sector the rotating parts are the longer ones."""
+    sys.path.insert(0, os.path.join(run_cases.ROOT, "inputs", "splitbottom"))
+    import prepare
+    out = tmp_path / "out"
+    prepare.main([str(out), str(tmp_path / "packings"), "0.0147", "0.085", "0.110", "0.2", "0.06",
+                  "0.733e-3", "1.466e-3", sector, str(tmp_path / "none.data"), "0.01", "9"])
+    assert set(prepare.WALL_MESHES) == {"static_walls", "rotating_walls"}
+    assert prepare.WALL_MESHES["rotating_walls"] == prepare.ROTATING_PARTS
+    for stage in ("fill", "shear"):
+        directory = out / "meshes" / stage
+        for mesh, parts in prepare.WALL_MESHES.items():
+            merged = _stl_tokens(str(directory / (mesh + ".stl")))
+            pieces = sum((_stl_tokens(str(directory / (part + ".stl"))) for part in parts), [])
+            assert merged == pieces, (stage, mesh)
+            assert merged.count("solid") == len(parts) and merged.count("endsolid") == len(parts)
+    if sector == "90":
+        shear = out / "meshes" / "shear"
+        assert _stl_tokens(str(shear / "rotating_walls.stl")).count("facet") > \
+            _stl_tokens(str(out / "meshes" / "fill" / "rotating_walls.stl")).count("facet")

@@ -123,6 +123,10 @@ STUDIES = [
      "same_physics_two_meshes.csv", None, None),
     ("build_cost_two_meshes_quarter", "27c. The same at the paper's scale (paper quarter in steady shear, 2 ranks)",
      "build_cost_two_meshes_quarter_ratios.csv", None, None),
+    ("fill_step_12", "27d. The filling at t_c/12.5 against t_c/25 (demo quarter, 3 seeds): the packings",
+     "fill_step_12.csv", None, None),
+    ("same_physics_fill12", "27e. The same, sheared: not clearly the same physics, not adopted",
+     "same_physics_fill12.csv", None, None),
 ]
 
 

@@ -127,6 +127,9 @@ STUDIES = [
      "fill_step_12.csv", None, None),
     ("same_physics_fill12", "27e. The same, sheared: not clearly the same physics, not adopted",
      "same_physics_fill12.csv", None, None),
+    ("build_cost_dry_sweep", "28. Neighbour rows without row pointers, and dry's first sweep without branches (demo "
+     "quarter in steady shear, 1 rank pinned to one core, fastest of 16 runs)", "build_cost_dry_sweep_fastest.csv",
+     None, None),
 ]
 
 

@@ -86,7 +86,8 @@ public:
     static const bool HAS_COHESION = Access::HAS_COHESION;
 
     FusedLinearPair(LAMMPS_NS::LAMMPS *lmp, LAMMPS_NS::PairGran *parent, int64_t hash)
-        : LAMMPS_NS::Pointers(lmp), generic_(lmp, parent, hash), fused_(true), announced_(false), setup_(), maxType_(0)
+        : LAMMPS_NS::Pointers(lmp), generic_(lmp, parent, hash), forceRows_(NULL), torqueRows_(NULL), fused_(true),
+          announced_(false), setup_(), maxType_(0)
     {
         block_.n = 0;
         gap_.n = 0;
@@ -171,16 +172,28 @@ private:
     void applyPair(LAMMPS_NS::PairGran *pg, int i, int j, int nlocal, int newtonPair, const double *delta,
                    const ForceData &iForces, const ForceData &jForces)
     {
-        double **f = atom->f;
-        double **torque = atom->torque;
-        addForces(pg->relax(i), f[i], torque[i], iForces);
-        if (newtonPair || j < nlocal) addForces(pg->relax(j), f[j], torque[j], jForces);
+        double *const f = forceRows_;
+        double *const torque = torqueRows_;
+        addForces(pg->relax(i), &f[3 * i], &torque[3 * i], iForces);
+        if (newtonPair || j < nlocal) addForces(pg->relax(j), &f[3 * j], &torque[3 * j], jForces);
         if (pg->evflag)
             pg->ev_tally_xyz(i, j, nlocal, newtonPair, 0.0, 0.0, iForces.delta_F[0], iForces.delta_F[1],
                              iForces.delta_F[2], delta[0], delta[1], delta[2]);
     }
 
     void fusedPass(LAMMPS_NS::PairGran *pg, int eflag, int vflag);
+
+    // A per-grain vector array (x, v, f, ...) as one block, row j at 3 j (see fusedPass); an
+    // error if LIGGGHTS did not store it so. NULL without grains.
+    double *flatRows(double **rows, int nall, const char *name)
+    {
+        if (nall == 0 || !rows) return NULL;
+        if (rows[nall - 1] != rows[0] + 3 * static_cast<long>(nall - 1))
+            error->one(FLERR, (std::string("fused pair loop: atom->") + name
+                               + " is not one block of rows (a LIGGGHTS build this loop does not know); "
+                                 "use pair_style gran ... fused_loop off").c_str());
+        return rows[0];
+    }
 
     // The touching pairs of a pass go through a ContactBlock (contact_block.h): their surface,
     // normal and tangential models computed for the block at once (with a cohesion model pair by
@@ -324,6 +337,8 @@ private:
     Lanes lanes_;
     GapBlock gap_;
     PairOrder order_;
+    std::vector<int> kept_;  // the pass's first sweep: the neighbours of grain i within reach
+    double *forceRows_, *torqueRows_;  // atom->f, atom->torque as one block each (flatRows)
     bool fused_;
     bool announced_;
     LinearContactSetup setup_;
@@ -351,9 +366,15 @@ void FusedLinearPair<Access>::fusedPass(LAMMPS_NS::PairGran *pg, int eflag, int 
     const bool limitForce = setup_.limitForce;
     const int shearOffset = setup_.shearOffset;
 
-    double **x = atom->x;
-    double **v = atom->v;
-    double **omega = atom->omega;
+    // LAMMPS keeps each per-grain vector in one block (Memory::create/grow: rows are pointers
+    // into it), so grain j's row is base + 3 j: one dependent load less per neighbour than
+    // through the row pointer. Checked per pass, as a change of LIGGGHTS' storage would be fatal.
+    const int nall = atom->nlocal + atom->nghost;
+    const double *const x = flatRows(atom->x, nall, "x");
+    const double *const v = flatRows(atom->v, nall, "v");
+    const double *const omega = flatRows(atom->omega, nall, "omega");
+    forceRows_ = flatRows(atom->f, nall, "f");
+    torqueRows_ = flatRows(atom->torque, nall, "torque");
     const double *radius = atom->radius;
     const double *rmass = atom->rmass;
     const double *mass = atom->mass;
@@ -390,7 +411,7 @@ void FusedLinearPair<Access>::fusedPass(LAMMPS_NS::PairGran *pg, int eflag, int 
 
     for (int ii = 0; ii < inum; ++ii) {
         const int i = ilist[ii];
-        const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
+        const double xi = x[3 * i], yi = x[3 * i + 1], zi = x[3 * i + 2];
         const double radi = radius[i];
         const int itype = type[i];
         // (No history arrays before the first neighbour list: LIGGGHTS' loop copes, so must this.)
@@ -399,14 +420,37 @@ void FusedLinearPair<Access>::fusedPass(LAMMPS_NS::PairGran *pg, int eflag, int 
         const int *const jlist = firstneigh[i];
         const int jnum = numneigh[i];
 
-        for (int jj = 0; jj < jnum; ++jj) {
+        // Dry: a first sweep without branches finds the neighbours within LIGGGHTS' contact
+        // distance (in the list's order). A third of a dry list is out of reach, in no pattern a
+        // branch predictor can learn; in the sweep the loads overlap instead of waiting on each
+        // prediction. (A cohesive list is cut to what its bridges reach, fix neighlist/bonded:
+        // nine in ten of its pairs interact, and the sweep would only add work.)
+        const bool sweep = !HAS_COHESION;
+        int nKept = 0;
+        int *kept = NULL;
+        if (sweep) {
+            if (static_cast<int>(kept_.size()) < jnum) kept_.resize(jnum);
+            kept = &kept_[0];
+            for (int jj = 0; jj < jnum; ++jj) {
+                const int j = jlist[jj] & NEIGHMASK;
+                const double d0 = xi - x[3 * j], d1 = yi - x[3 * j + 1], d2 = zi - x[3 * j + 2];
+                const double rsq = d0 * d0 + d1 * d1 + d2 * d2;
+                const double radsum = radi + radius[j];
+                kept[nKept] = jj;
+                nKept += (rsq < radsum * radsum) | (rsq < closeFactor * radsum * radsum);
+            }
+        }
+        const int nPairs = sweep ? nKept : jnum;
+
+        for (int k = 0; k < nPairs; ++k) {
+            const int jj = sweep ? kept[k] : k;
             const int j = jlist[jj] & NEIGHMASK;
-            const double delta[3] = {xi - x[j][0], yi - x[j][1], zi - x[j][2]};
+            const double delta[3] = {xi - x[3 * j], yi - x[3 * j + 1], zi - x[3 * j + 2]};
             const double rsq = delta[0] * delta[0] + delta[1] * delta[1] + delta[2] * delta[2];
             const double radj = radius[j];
             const double radsum = radi + radj;
             const bool touching = rsq < radsum * radsum;
-            if (!touching && !(rsq < closeFactor * radsum * radsum)) continue;
+            if (!sweep && !touching && !(rsq < closeFactor * radsum * radsum)) continue;
 
             const int jtype = type[j];
             int *const flags = flagsOfI ? &flagsOfI[jj] : NULL;
@@ -428,7 +472,7 @@ void FusedLinearPair<Access>::fusedPass(LAMMPS_NS::PairGran *pg, int eflag, int 
                 } else if (HAS_COHESION) {
                     GapBlock &g = gap_;
                     const int q = g.n;
-                    g.putPair(q, i, j, delta, rsq, radi, radj, radsum, v[i], v[j]);
+                    g.putPair(q, i, j, delta, rsq, radi, radj, radsum, &v[3 * i], &v[3 * j]);
                     g.itype[q] = itype;
                     g.jtype[q] = jtype;
                     g.flags[q] = flags;
@@ -458,13 +502,13 @@ void FusedLinearPair<Access>::fusedPass(LAMMPS_NS::PairGran *pg, int eflag, int 
                 gammat = meff * gammat;
             }
             if (!tangentialDamping) gammat = 0.0;
-            b.putPair(p, i, j, delta, rsq, radi, radj, radsum, v[i], v[j]);
-            b.wi0[p] = omega[i][0];
-            b.wi1[p] = omega[i][1];
-            b.wi2[p] = omega[i][2];
-            b.wj0[p] = omega[j][0];
-            b.wj1[p] = omega[j][1];
-            b.wj2[p] = omega[j][2];
+            b.putPair(p, i, j, delta, rsq, radi, radj, radsum, &v[3 * i], &v[3 * j]);
+            b.wi0[p] = omega[3 * i];
+            b.wi1[p] = omega[3 * i + 1];
+            b.wi2[p] = omega[3 * i + 2];
+            b.wj0[p] = omega[3 * j];
+            b.wj1[p] = omega[3 * j + 1];
+            b.wj2[p] = omega[3 * j + 2];
             b.kn[p] = knTable[types];
             b.kt[p] = ktTable[types];
             b.gamman[p] = gamman;

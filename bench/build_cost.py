@@ -1,10 +1,11 @@
 #!/usr/bin/env python3
 """Study 21: one build of this package against another (e.g. a change to the fused pair loop
-against the commit before it; or one deck against another, --inputs-a/--inputs-b), dry and Willett 42 nl, each resumed from the same restart file of
-its run in steady shear (or both from a settled packing), in interleaved rounds (the order
-rotated every round) on each number of ranks. Per round and number of ranks: each model's
-speed-up of build B over build A and Willett over dry with each; the medians over the rounds. Both builds must give the same trajectory when the change keeps the
-bits: the last particle dumps of A and B are compared byte for byte.
+against the commit before it; or one deck against another, --inputs-a/--inputs-b), dry and
+Willett 42 nl, each resumed from the same restart file of its run in steady shear (or both from
+a settled packing), in interleaved rounds (the order rotated every round) on each number of
+ranks. Per round and number of ranks: each model's speed-up of build B over build A and Willett
+over dry with each; the medians over the rounds. Both builds must give the same trajectory when
+the change keeps the bits: the last particle dumps of A and B are compared byte for byte.
 
 Why a separate study: a change worth a few per cent is below the VM's spread between two runs
 (10-50%), so A and B run alternately on the same grains and only ratios within a round count.

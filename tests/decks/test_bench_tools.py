@@ -410,3 +410,32 @@ def test_a_series_mean_against_one_reference_run():
     assert rows["W_0.50H_mm"]["z"] == pytest.approx(-1.0 / np.sqrt(4 / 3))
     assert rows["W_0.50H_mm"]["within_scatter"] is True
     assert rows["shear_loop_s"]["speed_up"] == pytest.approx(2.0)
+
+
+def test_a_run_takes_the_deck_of_its_inputs_and_build_cost_checks_them(tmp_path, monkeypatch, capsys):
+    """splitbottom_runs.run runs the in.splitbottom of `here` (default this checkout's inputs/),
+    so that build_cost --inputs-a/--inputs-b can time one deck against another; a directory
+    without a deck is refused before anything runs."""
+    import build_cost
+    decks = []
+
+    class Done:
+        stdout = "Loop time of 1.5 on 2 procs for 100 steps with 10 atoms\n"
+
+    def run_deck(liggghts, deck, variables, work, nprocs=1, on_line=None):
+        decks.append((deck, variables["here"]))
+        return Done()
+    monkeypatch.setattr(splitbottom_runs.run_cases, "run_deck", run_deck)
+    splitbottom_runs.run("liggghts", str(tmp_path), {"scene": "tiny"})
+    splitbottom_runs.run("liggghts", str(tmp_path), {"here": "/elsewhere/inputs"})
+    assert decks == [(splitbottom_runs.DECK, splitbottom_runs.INPUTS),
+                     ("/elsewhere/inputs/in.splitbottom", "/elsewhere/inputs")]
+    exe = tmp_path / "liggghts"
+    exe.write_text("#!/bin/sh\n")
+    exe.chmod(0o755)
+    packing = tmp_path / "p.data"
+    packing.write_text("")
+    with pytest.raises(SystemExit):
+        build_cost.main(["--a", str(exe), "--b", str(exe), "--packing", str(packing),
+                         "--inputs-a", str(tmp_path)])
+    assert "no in.splitbottom in {}".format(tmp_path) in capsys.readouterr().err

@@ -14,6 +14,9 @@ from its newest restart file (the paper scene writes one every 100,000 steps, --
 or from its start when it has none; each seed's settled packing is kept in RUNS and reused by
 every case. A run's wall time is the sum over its attempts. Runs that span working sessions
 belong outside the repository (`--runs /var/tmp/wetgran/paper`): a fresh clone has no runs/.
+LIGGGHTS reads the deck's files as it goes (an include or a `jump SELF` reads on from where it
+is): a long run is started from a checkout whose inputs/ stay as they are until it ends (a
+`git worktree` of the commit), not from one that is being edited.
 The dumps stay in RUNS (default runs/paper, not committed); what each run leaves in RESULTS
 (summary.json, fields.csv, a sample of its contacts) is small and is what the report reads, so
 the report can be regenerated without the dumps (RESULTS default: results/paper, committed).
@@ -206,7 +209,14 @@ def run_one(args, case, seed):
             print("paper: {} could not be read; trying {}".format(
                 restart, candidates[k + 1] or "the run from its start"), flush=True)
             attempts.pop()
-    attempts[-1].update(wall_s=time.time() - attempts[-1]["start"], shear_loops=splitbottom_runs.shear_loops(text))
+    return record_run(args, case, seed, attempts, text, time.time())
+
+
+def record_run(args, case, seed, attempts, text, end):
+    """A finished run's last attempt (LIGGGHTS' output `text`, ended at epoch `end`) into its
+    attempts.json; its post-processing and results (summary.json last: it marks the run done)."""
+    out, work = run_dir(args, case, seed), run_dir(args, case, seed) + "_work"
+    attempts[-1].update(wall_s=end - attempts[-1]["start"], shear_loops=splitbottom_runs.shear_loops(text))
     json.dump(attempts, open(os.path.join(work, "attempts.json"), "w"), indent=1)
     wall = sum(a.get("wall_s", 0.0) for a in attempts)
     loops = [loop for a in attempts for loop in a.get("shear_loops", [])]

@@ -70,11 +70,11 @@ def fill_and_parts(logs, pauses=None):
     return fill_s, fill_steps, parts
 
 
-def fill_of_log(path):
+def fill_of_log(path, pauses=None):
     """(fill minutes, fill steps, fill time step) of a deck's log that filled (e.g. a filling run
-    made apart, for runs that reused a packing made at another step)."""
+    made apart, for runs that reused a packing made at another step), the pauses left out."""
     text = open(path, errors="replace").read()
-    fill_s, fill_steps, _ = fill_and_parts([path])
+    fill_s, fill_steps, _ = fill_and_parts([path], pauses)
     start = text.find("in.splitbottom: filling")
     steps = splitbottom_runs.TIMESTEP.findall(text[:start])
     return fill_s / 60, fill_steps, float(steps[-1])
@@ -190,7 +190,7 @@ def main(argv=None):
     if not rows:
         raise SystemExit("paper_cost: no paper-scene run in {}".format(", ".join(args.runs)))
     for log in args.fill_log:
-        minutes, steps, dt = fill_of_log(log)
+        minutes, steps, dt = fill_of_log(log, pauses)
         for row in rows:
             if not row["fill_from"] and abs(row["dt_us"] - 1e6 * dt) < 1e-6 * row["dt_us"]:
                 row.update(fill_min=minutes, fill_steps=steps, fill_from=log)

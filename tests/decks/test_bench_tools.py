@@ -208,6 +208,16 @@ def test_paper_cost_takes_the_filling_of_a_log_made_apart(tmp_path):
     table = pd.read_csv(tmp_path / "paper_cost.csv").set_index("model")
     assert table.loc["dry", "fill_min"] == pytest.approx(2.0) and table.loc["dry", "fill_from"] == str(fill)
     assert np.isnan(table.loc["willett_42nl", "fill_min"])
+    # With --pause-log the filling made apart has its pauses left out too (30 s of its 120 s loop).
+    t0 = 1.8e9
+    fill.write_text("timestep 1e-05\nin.splitbottom: filling 1000 grains\n"
+                    + loop_line(120, 5000, 1000, time.strftime("%a %b %d %H:%M:%S %Y", time.localtime(t0 + 120))))
+    pauses = tmp_path / "pauses.log"
+    pauses.write_text("{} stop\n{} cont\n".format(t0 + 50, t0 + 80))
+    paper_cost.main(["--runs", str(tmp_path / "runs"), "--fill-log", str(fill), "--shear-speed", str(speed),
+                     "--out", str(tmp_path), "--pause-log", str(pauses)])
+    table = pd.read_csv(tmp_path / "paper_cost.csv").set_index("model")
+    assert table.loc["dry", "fill_min"] == pytest.approx(1.5)
 
 
 def test_paper_cost_leaves_the_pauses_out(tmp_path):

@@ -93,13 +93,13 @@ def deck_dt(r_min=0.733e-3, density=2000.0, kn=100.0, gamma_n=2e-3, dt_frac=25):
     return splitbottom_runs.contact_time(density, r_min, kn, gamma_n) / dt_frac
 
 
-PROFILE_GROUPS = [
+PROFILE_GROUPS = [  # (the first is the contact models: bench/work_count.py)
+    ("pair: contact models", r"ContactModels::(Normal|Tangential|Cohesion|Rolling|Surface)Model"),
     # this package's fused pair loop (doc/fused_pair_loop.md): its pass over the neighbour list
     # (the gathering into blocks, the forces added to the grains) and its SIMD lanes
     ("pair: fused loop's pass (list, gather, forces to grains)", r"Wetgran::FusedLinearPair"),
     ("pair: fused loop's contact and bridge lanes",
      r"Wetgran::(linearContacts|normalContacts|tangentialContacts|WillettLanes)"),
-    ("pair: contact models", r"ContactModels::(Normal|Tangential|Cohesion|Rolling|Surface)Model"),
     ("pair: loop (Granular::compute_force)", r"PairStyles::Granular"),
     ("mesh walls: contacts, history, neighbour lists",
      r"FixWallGran|FixContactHistoryMesh|TriMesh|FixNeighlistMesh|resolve|memset"),

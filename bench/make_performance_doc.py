@@ -72,6 +72,9 @@ STUDIES = [
     ("same_physics_quarter_blocks", "14b. The quarter of row `quarterf` (SIMD-block loop, refilled on this VM) "
      "against the committed quarter run, judged by the sector's seed scatter", "same_physics_quarter_blocks.csv",
      None, None),
+    ("same_physics_quarter_two_meshes", "14c. The quarter of row `quarterm` (two mesh walls, the loop of study 28, "
+     "refilled) against the committed quarter run, judged by the sector's seed scatter",
+     "same_physics_quarter_two_meshes.csv", None, None),
     ("rank_scaling", "15. 1 -> 2 ranks and model against dry in steady shear (paper scene, from restart files)",
      "rank_scaling_ratios.csv", None, None),
     ("listed_pairs", "15b. The pairs a Willett run lists, against what its bridges need (paper scene)",

@@ -39,6 +39,7 @@ add_executable(liggghts
     src-plugin/main.cpp
     src-plugin/run_time_styles.cpp
     src-plugin/fused/register_fused_pairs.cpp
+    src-plugin/integrate/fix_nve_sphere_gravity.cpp
     src-plugin/liquid/compute_liquid_migration.cpp
     src-plugin/liquid/fix_liquid_migration.cpp
     src-plugin/neighlist/fix_neighlist_bonded.cpp
@@ -67,6 +68,10 @@ include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag(-march=native WETGRAN_HAS_MARCH_NATIVE)  # also for the cg kernel below
 set_source_files_properties(src-plugin/fused/register_fused_pairs.cpp PROPERTIES COMPILE_OPTIONS
     "-ffp-contract=off;-fno-math-errno;-g;$<$<BOOL:${WETGRAN_HAS_MARCH_NATIVE}>:-march=native>")
+# The integrator with gravity: no contraction into FMA either (fix gravity's and nve/sphere's
+# operations round as in the library; doc/fix_nve_sphere_gravity.md).
+set_source_files_properties(src-plugin/integrate/fix_nve_sphere_gravity.cpp PROPERTIES COMPILE_OPTIONS
+    "-ffp-contract=off")
 install(TARGETS liggghts RUNTIME DESTINATION bin)
 
 # The interpreter that imports numpy, pandas and pytest: Debian's /usr/bin/python3 first

@@ -48,6 +48,9 @@ STUDIES = [
     ("shear_speed_paper_blocks_profile",
      "8f. The same with the fused loop's SIMD blocks and two mesh walls (perf, dry, 2 ranks, in the run)",
      "shear_speed_paper_blocks_profile.csv", None, None),
+    ("shear_speed_paper_skin_profile",
+     "8g. The same with the dry model's skin of 0.5 r_max (perf, dry, 2 ranks, in the run, AMD EPYC)",
+     "shear_speed_paper_skin_profile.csv", None, None),
     ("migration_cost", "9. Liquid migration against fixed-volume Willett bridges", "migration_cost.csv",
      ["config", "nprocs", "seconds", "ratio_median", "ratio_min", "ratio_max", "neighbours_per_grain",
       "us_per_grain_step", "contacts_at_end"], "migration_cost.png"),
@@ -136,6 +139,15 @@ STUDIES = [
     ("build_cost_dry_sweep", "28. Neighbour rows without row pointers, and dry's first sweep without branches (demo "
      "quarter in steady shear, 1 rank pinned to one core, fastest of 16 runs)", "build_cost_dry_sweep_fastest.csv",
      None, None),
+    ("build_cost_paper_skin50", "29. The dry model's neighbour skin, 0.5 r_max against 0.15 (paper quarter in steady "
+     "shear, 2 ranks)", "build_cost_paper_skin50_ratios.csv", None, None),
+    ("build_cost_paper_skin35", "29b. The same at 0.35 r_max", "build_cost_paper_skin35_ratios.csv", None, None),
+    ("build_cost_skin50", "29c. The skin on the demo quarter (1 rank pinned to one core, fastest of 8 runs)",
+     "build_cost_skin50_fastest.csv", None, None),
+    ("build_cost_nve_gravity", "30. fix nve/sphere/gravity against nve/sphere with gravity (demo quarter in steady "
+     "shear, 1 rank pinned to one core, fastest of 16 runs)", "build_cost_nve_gravity_fastest.csv", None, None),
+    ("build_cost_paper_nve_gravity", "30b. The same in the paper quarter (2 ranks)",
+     "build_cost_paper_nve_gravity_ratios.csv", None, None),
 ]
 
 

@@ -17,6 +17,7 @@
 #include "register_generic.h"
 #include "register_variants.h"
 #include "sector/install_sector.h"
+#include "integrate/fix_nve_sphere_gravity.h"
 #include "liquid/compute_liquid_migration.h"
 #include "liquid/fix_liquid_migration.h"
 #include "neighlist/fix_neighlist_bonded.h"
@@ -44,6 +45,7 @@ int main(int argc, char **argv)
     Wetgran::installLiquidMigration(lammps);
     Wetgran::installComputeLiquidMigration(lammps);
     Wetgran::installNeighlistBonded(lammps);
+    Wetgran::installNveSphereGravity(lammps);
     lammps->input->file();
     delete lammps;
     MPI_Finalize();

@@ -78,6 +78,9 @@ STUDIES = [
     ("same_physics_quarter_two_meshes", "14c. The quarter of row `quarterm` (two mesh walls, the loop of study 28, "
      "refilled) against the committed quarter run, judged by the sector's seed scatter",
      "same_physics_quarter_two_meshes.csv", None, None),
+    ("same_physics_quarter_skin", "14d. The quarter of row `quarters` (the dry model's skin of 0.5 r_max, "
+     "refilled) against the committed quarter run, judged by the sector's seed scatter",
+     "same_physics_quarter_skin.csv", None, None),
     ("rank_scaling", "15. 1 -> 2 ranks and model against dry in steady shear (paper scene, from restart files)",
      "rank_scaling_ratios.csv", None, None),
     ("listed_pairs", "15b. The pairs a Willett run lists, against what its bridges need (paper scene)",
@@ -144,6 +147,8 @@ STUDIES = [
     ("build_cost_paper_skin35", "29b. The same at 0.35 r_max", "build_cost_paper_skin35_ratios.csv", None, None),
     ("build_cost_skin50", "29c. The skin on the demo quarter (1 rank pinned to one core, fastest of 8 runs)",
      "build_cost_skin50_fastest.csv", None, None),
+    ("same_physics_skin_dry", "29d. The skin's physics (demo quarter, dry, 3 seeds, same packings, 2 ranks)",
+     "same_physics_skin_dry.csv", None, None),
     ("build_cost_nve_gravity", "30. fix nve/sphere/gravity against nve/sphere with gravity (demo quarter in steady "
      "shear, 1 rank pinned to one core, fastest of 16 runs)", "build_cost_nve_gravity_fastest.csv", None, None),
     ("build_cost_paper_nve_gravity", "30b. The same in the paper quarter (2 ranks)",

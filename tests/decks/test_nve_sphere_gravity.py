@@ -13,11 +13,8 @@ import run_cases
 G = 9.81
 DT = 1e-5
 
-FALL_DECK = """include {setup}
-region box block -0.01 0.01 -0.01 0.01 -0.05 0.01 units box
-create_box 1 box
-neighbor 2e-4 bin
-fix p1 all property/global kn peratomtypepair 1 100
+# The linear contact of the split-bottom deck (inputs/splitbottom/contact_law.in), friction 0.5.
+MATERIAL = """fix p1 all property/global kn peratomtypepair 1 100
 fix p2 all property/global kt peratomtypepair 1 28
 fix p3 all property/global gamman_abs peratomtypepair 1 2e-3
 fix p4 all property/global gammat_abs peratomtypepair 1 5e-4
@@ -25,7 +22,13 @@ fix p5 all property/global coefficientFriction peratomtypepair 1 0.5
 pair_style gran model hooke/stiffness tangential history absolute_damping on
 pair_coeff * *
 timestep {dt}
-create_atoms 1 single 0 0 0 units box
+"""
+
+FALL_DECK = """include {setup}
+region box block -0.01 0.01 -0.01 0.01 -0.05 0.01 units box
+create_box 1 box
+neighbor 2e-4 bin
+{material}create_atoms 1 single 0 0 0 units box
 set atom * diameter 0.002 density 2500
 set atom * vx 0.01
 fix fall all nve/sphere/gravity {g} vector 1 0 -1
@@ -58,7 +61,7 @@ def test_a_free_fall_follows_the_parabola(liggghts, tmp_path):
     constant force are exact, so x and z follow x0 + v0 t + a t^2 / 2 with a = g/sqrt(2) per
     axis to rounding; a gravity without the normalization would be off by 41%."""
     deck = tmp_path / "in.fall"
-    deck.write_text(FALL_DECK.format(setup=run_cases.GRANULAR_SETUP, dt=DT, g=G, steps=5000))
+    deck.write_text(FALL_DECK.format(setup=run_cases.GRANULAR_SETUP, material=MATERIAL.format(dt=DT), g=G, steps=5000))
     rows = thermo_rows(run_cases.run_deck(liggghts, str(deck), {}, str(tmp_path)).stdout)
     assert len(rows) == 6
     t = rows[:, 0] * DT
@@ -74,15 +77,7 @@ region box block -0.006 0.006 -0.006 0.006 -0.007 0.024 units box
 create_box 1 box
 neighbor 3e-4 bin
 neigh_modify delay 0
-fix p1 all property/global kn peratomtypepair 1 100
-fix p2 all property/global kt peratomtypepair 1 28
-fix p3 all property/global gamman_abs peratomtypepair 1 2e-3
-fix p4 all property/global gammat_abs peratomtypepair 1 5e-4
-fix p5 all property/global coefficientFriction peratomtypepair 1 0.5
-pair_style gran model hooke/stiffness tangential history absolute_damping on
-pair_coeff * *
-timestep {dt}
-lattice sc 0.0025
+{material}lattice sc 0.0025
 region fill cylinder z 0 0 0.0045 -0.004 0.022 units box
 create_atoms 1 region fill
 set atom * diameter 0.002 density 2500
@@ -102,7 +97,7 @@ FUSED = "fix nve all nve/sphere/gravity {g} vector 0 0 -1"
 def pour(liggghts, work, integrator, g, nprocs):
     work.mkdir()
     deck = work / "in.pour"
-    deck.write_text(POUR_DECK.format(setup=run_cases.GRANULAR_SETUP, dt=DT, steps=10000,
+    deck.write_text(POUR_DECK.format(setup=run_cases.GRANULAR_SETUP, material=MATERIAL.format(dt=DT), steps=10000,
                                      integrator=integrator.format(g=g)))
     run_cases.run_deck(liggghts, str(deck), {}, str(work), nprocs=nprocs)
     return work / "pour.data"
@@ -129,7 +124,7 @@ def test_the_same_trajectory_as_nve_sphere_with_gravity(liggghts, tmp_path, npro
 ], ids=["zero-direction", "magnitude", "component", "no-vector", "too-few"])
 def test_bad_arguments_are_named(liggghts, tmp_path, arguments, message):
     deck = tmp_path / "in.bad"
-    text = FALL_DECK.format(setup=run_cases.GRANULAR_SETUP, dt=DT, g=G, steps=10)
+    text = FALL_DECK.format(setup=run_cases.GRANULAR_SETUP, material=MATERIAL.format(dt=DT), g=G, steps=10)
     deck.write_text(text.replace("nve/sphere/gravity {} vector 1 0 -1".format(G), "nve/sphere/gravity " + arguments))
     proc = run_cases.run_deck(liggghts, str(deck), {}, str(tmp_path), check=False)
     assert proc.returncode != 0

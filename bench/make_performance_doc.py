@@ -61,6 +61,8 @@ STUDIES = [
      "same_physics_timestep_25_vs_deck.csv", None, None),
     ("balance_cost", "11. Slabs by grain count against slabs by measured work (paper quarter, 2 ranks)",
      "balance_cost.csv", None, None),
+    ("balance_cost_blocks", "11b. The same with this session's deck and loop (paper quarter, 2 ranks, from restart files)",
+     "balance_cost_blocks.csv", None, None),
     ("fill_step", "12. The filling's time step: packings at t_c/25 against t_c/50", "fill_step.csv", None, None),
     ("same_physics_fill25_dt25_vs_deck", "12b. Filling and shear at t_c/25 against both at t_c/50: the demo series",
      "same_physics_fill25_dt25_vs_deck.csv", None, None),

@@ -14,6 +14,19 @@ typedef LAMMPS_NS::Fix *(*FixCreator)(LAMMPS_NS::LAMMPS *, int, char **);
 typedef LAMMPS_NS::Compute *(*ComputeCreator)(LAMMPS_NS::LAMMPS *, int, int, char **);
 void addFixStyle(LAMMPS_NS::LAMMPS *lmp, const char *style, FixCreator create);
 void addComputeStyle(LAMMPS_NS::LAMMPS *lmp, const char *style, ComputeCreator create);
+
+// The creators that the style maps hold, for a fix or compute class of this package:
+// addFixStyle(lmp, "style", &createFix<FixClass>).
+template <class T>
+LAMMPS_NS::Fix *createFix(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg)
+{
+    return new T(lmp, narg, arg);
+}
+template <class T>
+LAMMPS_NS::Compute *createCompute(LAMMPS_NS::LAMMPS *lmp, int iarg, int narg, char **arg)
+{
+    return new T(lmp, iarg, narg, arg);
+}
 }
 
 #endif

@@ -124,16 +124,9 @@ void FixNVESphereGravity::final_integrate()
         }
 }
 
-namespace {
-Fix *createFixNveSphereGravity(LAMMPS *lmp, int narg, char **arg)
-{
-    return new FixNVESphereGravity(lmp, narg, arg);
-}
-} // namespace
-
 namespace Wetgran {
 void installNveSphereGravity(LAMMPS *lmp)
 {
-    addFixStyle(lmp, kStyle, &createFixNveSphereGravity);
+    addFixStyle(lmp, kStyle, &createFix<FixNVESphereGravity>);
 }
 } // namespace Wetgran

@@ -38,14 +38,7 @@ void ComputeLiquidMigration::compute_vector()
     liquid_->totals(vector);
 }
 
-namespace {
-Compute *createComputeLiquidMigration(LAMMPS *lmp, int iarg, int narg, char **arg)
-{
-    return new ComputeLiquidMigration(lmp, iarg, narg, arg);
-}
-} // namespace
-
 void Wetgran::installComputeLiquidMigration(LAMMPS *lmp)
 {
-    addComputeStyle(lmp, "liquid/migration", &createComputeLiquidMigration);
+    addComputeStyle(lmp, "liquid/migration", &createCompute<ComputeLiquidMigration>);
 }

@@ -220,16 +220,9 @@ void FixLiquidMigration::unpack_comm(int n, int first, double *buf)
     }
 }
 
-namespace {
-Fix *createFixLiquidMigration(LAMMPS *lmp, int narg, char **arg)
-{
-    return new FixLiquidMigration(lmp, narg, arg);
-}
-} // namespace
-
 namespace Wetgran {
 void installLiquidMigration(LAMMPS *lmp)
 {
-    addFixStyle(lmp, kStyle, &createFixLiquidMigration);
+    addFixStyle(lmp, kStyle, &createFix<FixLiquidMigration>);
 }
 } // namespace Wetgran

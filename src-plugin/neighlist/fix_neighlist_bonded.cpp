@@ -140,16 +140,9 @@ double FixNeighlistBonded::compute_vector(int n)
     return total[n];
 }
 
-namespace {
-Fix *createFixNeighlistBonded(LAMMPS *lmp, int narg, char **arg)
-{
-    return new FixNeighlistBonded(lmp, narg, arg);
-}
-} // namespace
-
 namespace Wetgran {
 void installNeighlistBonded(LAMMPS *lmp)
 {
-    addFixStyle(lmp, kStyle, &createFixNeighlistBonded);
+    addFixStyle(lmp, kStyle, &createFix<FixNeighlistBonded>);
 }
 } // namespace Wetgran

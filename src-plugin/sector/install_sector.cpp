@@ -6,15 +6,6 @@
 #include "sector/domain_sector.h"
 #include "sector/fix_periodic_sector.h"
 
-namespace {
-
-LAMMPS_NS::Fix *createFixPeriodicSector(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg)
-{
-    return new LAMMPS_NS::FixPeriodicSector(lmp, narg, arg);
-}
-
-} // namespace
-
 void Wetgran::installSector(LAMMPS_NS::LAMMPS *lmp)
 {
     delete lmp->domain;
@@ -22,5 +13,5 @@ void Wetgran::installSector(LAMMPS_NS::LAMMPS *lmp)
     lmp->domain = domain;
     delete lmp->comm;
     lmp->comm = new LAMMPS_NS::CommSector(lmp, domain);
-    Wetgran::addFixStyle(lmp, "periodic/sector", &createFixPeriodicSector);
+    Wetgran::addFixStyle(lmp, "periodic/sector", &Wetgran::createFix<LAMMPS_NS::FixPeriodicSector>);
 }

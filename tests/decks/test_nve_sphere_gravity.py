@@ -13,7 +13,7 @@ import run_cases
 G = 9.81
 DT = 1e-5
 
-# The linear contact of the split-bottom deck (inputs/splitbottom/contact_law.in), friction 0.5.
+# A linear contact like the split-bottom deck's (inputs/splitbottom/contact_law.in), with friction 0.5.
 MATERIAL = """fix p1 all property/global kn peratomtypepair 1 100
 fix p2 all property/global kt peratomtypepair 1 28
 fix p3 all property/global gamman_abs peratomtypepair 1 2e-3

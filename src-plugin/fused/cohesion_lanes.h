@@ -29,7 +29,8 @@ struct NoLanes {
     void connect(const Model &) {}
     WETGRAN_LANE void gather(ContactBlock &, int, const double *) const {}
     void touching(ContactBlock &, double) const {}
-    WETGRAN_LANE bool gatherGap(GapBlock &, int, const double *) const { return true; }
+    WETGRAN_LANE bool bonded(const double *) const { return true; }
+    WETGRAN_LANE void gatherGap(GapBlock &, int, const double *) const {}
     void gap(GapBlock &, double, double) const {}
 };
 
@@ -80,16 +81,17 @@ public:
         }
     }
 
-    // A pair on the gap, as the gap block is filled: its bridge's constants; false when it has
-    // no bridge (the model's surfacesClose would then only clear its cohesion flag).
-    WETGRAN_LANE bool gatherGap(GapBlock &g, int q, const double *history) const
+    // Whether a pair has a bridge: one on the gap without has no force (the model's surfacesClose
+    // would only clear its cohesion flag), and the fused loop does not gather it.
+    WETGRAN_LANE bool bonded(const double *history) const { return history[bridgeOffset_] != 0.0; }
+
+    // A bridged pair on the gap, as the gap block is filled: its bridge's constants.
+    WETGRAN_LANE void gatherGap(GapBlock &g, int q, const double *history) const
     {
         const double *const h = &history[bridgeOffset_];
-        if (h[0] == 0.0) return false;
         g.bondForce[q] = h[1];
         g.bondInvLength[q] = h[2];
         g.bondRange[q] = h[3];
-        return true;
     }
 
     // The bridges on the gap the lanes can do (g.byLane[q] = 1), as

@@ -72,6 +72,27 @@ struct LinearTypeTables {
     }
 };
 
+// What the pairs of a pass read: the grains' arrays (x, v, omega as one block each, row j at
+// 3 j: see FusedLinearPair::flatRows), the type tables and the run's switches.
+struct PassData {
+    const double *x, *v, *omega, *radius, *rmass, *mass;
+    const int *type, *mask;
+    const double *knTable, *ktTable, *gammanTable, *gammatTable, *muTable;
+    int typeStride, freezeBit, shearOffset, dnum, nlocal, newtonPair;
+    bool absoluteDamping, tangentialDamping, limitForce, updateHistory;
+    double dt;
+    double closeFactor;  // the generic loop's test, (factor^2 * radsum) * radsum, in its order
+};
+
+// Grain i of a pass: where it is, and its neighbours with their contact flags and history.
+struct PassGrain {
+    int i, itype, jnum;
+    double x0, x1, x2, radi;
+    const int *jlist;
+    int *flags;        // NULL before the first neighbour list, as in LIGGGHTS' loop
+    double *history;
+};
+
 // Access: how to reach the sub-models of LIGGGHTS' generic style for one variant
 // (register_fused_pairs.cpp). Access::Generic is PairStyles::Granular<ContactModel<Style> >, which
 // owns the sub-models and is the fallback; Access::model(), ::cohesion() and ::setup() read it.
@@ -182,6 +203,15 @@ private:
     }
 
     void fusedPass(LAMMPS_NS::PairGran *pg, int eflag, int vflag);
+    void pairsOf(const PassGrain &grain, LAMMPS_NS::PairGran *pg, SurfacesIntersectData &sidata);
+    void gatherContact(const PassGrain &grain, int jj, int j, const double *delta, double rsq, double radj,
+                       double radsum);
+    bool gatherGapPair(const PassGrain &grain, int jj, int j, const double *delta, double rsq, double radj,
+                       double radsum);
+    void flushFull(LAMMPS_NS::PairGran *pg, SurfacesIntersectData &sidata)
+    {
+        flushBlock(pg, sidata, pass_.nlocal, pass_.newtonPair, pass_.dt, pass_.updateHistory, pass_.limitForce);
+    }
 
     // A per-grain vector array (x, v, f, ...) as one block, row j at 3 j (see fusedPass); an
     // error if LIGGGHTS did not store it so. NULL without grains.
@@ -337,7 +367,8 @@ private:
     Lanes lanes_;
     GapBlock gap_;
     PairOrder order_;
-    std::vector<int> kept_;  // the pass's first sweep: the neighbours of grain i within reach
+    std::vector<int> kept_;  // the dry pass's first sweep: the neighbours of grain i within reach
+    PassData pass_;
     double *forceRows_, *torqueRows_;  // atom->f, atom->torque as one block each (flatRows)
     bool fused_;
     bool announced_;
@@ -349,45 +380,44 @@ private:
 template <typename Access>
 void FusedLinearPair<Access>::fusedPass(LAMMPS_NS::PairGran *pg, int eflag, int vflag)
 {
-    using namespace LIGGGHTS::ContactModels;
     if (eflag || vflag) pg->ev_setup(eflag, vflag);
     else pg->evflag = pg->vflag_fdotr = 0;
 
     const int maxType = maxType_;
     tables_.fill(setup_, maxType, force->nktv2p);
-    const double *const knTable = &tables_.knScaled[0];
-    const double *const ktTable = &tables_.ktScaled[0];
-    const double *const gammanTable = &tables_.gamman[0];
-    const double *const gammatTable = &tables_.gammat[0];
-    const double *const muTable = &tables_.mu[0];
-    const int typeStride = maxType + 1;
-    const bool absoluteDamping = setup_.absoluteDamping;
-    const bool tangentialDamping = setup_.tangentialDamping;
-    const bool limitForce = setup_.limitForce;
-    const int shearOffset = setup_.shearOffset;
+    PassData &c = pass_;
+    c.knTable = &tables_.knScaled[0];
+    c.ktTable = &tables_.ktScaled[0];
+    c.gammanTable = &tables_.gamman[0];
+    c.gammatTable = &tables_.gammat[0];
+    c.muTable = &tables_.mu[0];
+    c.typeStride = maxType + 1;
+    c.absoluteDamping = setup_.absoluteDamping;
+    c.tangentialDamping = setup_.tangentialDamping;
+    c.limitForce = setup_.limitForce;
+    c.shearOffset = setup_.shearOffset;
 
     // LAMMPS keeps each per-grain vector in one block (Memory::create/grow: rows are pointers
     // into it), so grain j's row is base + 3 j: one dependent load less per neighbour than
     // through the row pointer. Checked per pass, as a change of LIGGGHTS' storage would be fatal.
     const int nall = atom->nlocal + atom->nghost;
-    const double *const x = flatRows(atom->x, nall, "x");
-    const double *const v = flatRows(atom->v, nall, "v");
-    const double *const omega = flatRows(atom->omega, nall, "omega");
+    c.x = flatRows(atom->x, nall, "x");
+    c.v = flatRows(atom->v, nall, "v");
+    c.omega = flatRows(atom->omega, nall, "omega");
     forceRows_ = flatRows(atom->f, nall, "f");
     torqueRows_ = flatRows(atom->torque, nall, "torque");
-    const double *radius = atom->radius;
-    const double *rmass = atom->rmass;
-    const double *mass = atom->mass;
-    const int *type = atom->type;
-    const int *mask = atom->mask;
-    const int nlocal = atom->nlocal;
-    const int newtonPair = force->newton_pair;
-    const int freezeBit = pg->freeze_group_bit();
-    const double dt = update->dt;
-    const bool updateHistory = pg->shearupdate();  // computeflag is set (fusable)
-    const int dnum = pg->dnum();
-    // The generic loop's test, (factor^2 * radsum) * radsum, evaluated in the same order.
-    const double closeFactor = neighbor->contactDistanceFactor * neighbor->contactDistanceFactor;
+    c.radius = atom->radius;
+    c.rmass = atom->rmass;
+    c.mass = atom->mass;
+    c.type = atom->type;
+    c.mask = atom->mask;
+    c.nlocal = atom->nlocal;
+    c.newtonPair = force->newton_pair;
+    c.freezeBit = pg->freeze_group_bit();
+    c.dt = update->dt;
+    c.updateHistory = pg->shearupdate();  // computeflag is set (fusable)
+    c.dnum = pg->dnum();
+    c.closeFactor = neighbor->contactDistanceFactor * neighbor->contactDistanceFactor;
 
     const int inum = pg->list->inum;
     const int *ilist = pg->list->ilist;
@@ -410,129 +440,167 @@ void FusedLinearPair<Access>::fusedPass(LAMMPS_NS::PairGran *pg, int eflag, int 
     if (HAS_COHESION) cohesion.beginPass(sidata, iForces, jForces);
 
     for (int ii = 0; ii < inum; ++ii) {
-        const int i = ilist[ii];
-        const double xi = x[3 * i], yi = x[3 * i + 1], zi = x[3 * i + 2];
-        const double radi = radius[i];
-        const int itype = type[i];
+        PassGrain grain;
+        grain.i = ilist[ii];
+        grain.x0 = c.x[3 * grain.i];
+        grain.x1 = c.x[3 * grain.i + 1];
+        grain.x2 = c.x[3 * grain.i + 2];
+        grain.radi = c.radius[grain.i];
+        grain.itype = c.type[grain.i];
         // (No history arrays before the first neighbour list: LIGGGHTS' loop copes, so must this.)
-        int *const flagsOfI = firstFlags ? firstFlags[i] : NULL;
-        double *const historyOfI = firstHistory ? firstHistory[i] : NULL;
-        const int *const jlist = firstneigh[i];
-        const int jnum = numneigh[i];
-
-        // Dry: a first sweep without branches finds the neighbours within LIGGGHTS' contact
-        // distance (in the list's order). A third of a dry list is out of reach, in no pattern a
-        // branch predictor can learn; in the sweep the loads overlap instead of waiting on each
-        // prediction. (A cohesive list is cut to what its bridges reach, fix neighlist/bonded:
-        // nine in ten of its pairs interact, and the sweep would only add work.)
-        const bool sweep = !HAS_COHESION;
-        int nKept = 0;
-        int *kept = NULL;
-        if (sweep) {
-            if (static_cast<int>(kept_.size()) < jnum) kept_.resize(jnum);
-            kept = &kept_[0];
-            for (int jj = 0; jj < jnum; ++jj) {
-                const int j = jlist[jj] & NEIGHMASK;
-                const double d0 = xi - x[3 * j], d1 = yi - x[3 * j + 1], d2 = zi - x[3 * j + 2];
-                const double rsq = d0 * d0 + d1 * d1 + d2 * d2;
-                const double radsum = radi + radius[j];
-                kept[nKept] = jj;
-                nKept += (rsq < radsum * radsum) | (rsq < closeFactor * radsum * radsum);
-            }
-        }
-        const int nPairs = sweep ? nKept : jnum;
-
-        for (int k = 0; k < nPairs; ++k) {
-            const int jj = sweep ? kept[k] : k;
-            const int j = jlist[jj] & NEIGHMASK;
-            const double delta[3] = {xi - x[3 * j], yi - x[3 * j + 1], zi - x[3 * j + 2]};
-            const double rsq = delta[0] * delta[0] + delta[1] * delta[1] + delta[2] * delta[2];
-            const double radj = radius[j];
-            const double radsum = radi + radj;
-            const bool touching = rsq < radsum * radsum;
-            if (!sweep && !touching && !(rsq < closeFactor * radsum * radsum)) continue;
-
-            const int jtype = type[j];
-            int *const flags = flagsOfI ? &flagsOfI[jj] : NULL;
-            double *const history = historyOfI ? &historyOfI[dnum * jj] : NULL;
-            if (!touching) {
-                // On the gap within the contact distance: the normal and tangential models'
-                // surfacesClose here; a cohesion model's (the only one with a force here) with the
-                // block, the pair's force applied in the list's order.
-                if (flags) *flags |= CONTACT_NORMAL_MODEL;
-                if (flags) *flags &= ~CONTACT_TANGENTIAL_MODEL;
-                if (history) {
-                    double *const shear = &history[shearOffset];
-                    shear[0] = 0.0;
-                    shear[1] = 0.0;
-                    shear[2] = 0.0;
-                }
-                if (HAS_COHESION && !lanes_.gatherGap(gap_, gap_.n, history)) {
-                    if (flags) *flags &= ~CONTACT_COHESION_MODEL;  // all its surfacesClose would do
-                } else if (HAS_COHESION) {
-                    GapBlock &g = gap_;
-                    const int q = g.n;
-                    g.putPair(q, i, j, delta, rsq, radi, radj, radsum, &v[3 * i], &v[3 * j]);
-                    g.itype[q] = itype;
-                    g.jtype[q] = jtype;
-                    g.flags[q] = flags;
-                    g.history[q] = history;
-                    order_.entry[order_.n++] = ~q;
-                    if (++g.n == GapBlock::kSize) flushBlock(pg, sidata, nlocal, newtonPair, dt, updateHistory, limitForce);
-                }
-                continue;
-            }
-
-            // Touching: into the block, with the damping coefficients of the normal model (the
-            // effective mass is per pair; the cohesion models fused here read no masses, so
-            // sidata.mi, mj, meff stay unset).
-            if (flags) *flags |= CONTACT_NORMAL_MODEL;
-            ContactBlock &b = block_;
-            const int p = b.n;
-            const int types = itype * typeStride + jtype;
-            double gamman = gammanTable[types];
-            double gammat = gammatTable[types];
-            if (!absoluteDamping) {
-                const double mi = rmass ? rmass[i] : mass[itype];
-                const double mj = rmass ? rmass[j] : mass[jtype];
-                double meff = mi * mj / (mi + mj);
-                if (mask[i] & freezeBit) meff = mj;
-                if (mask[j] & freezeBit) meff = mi;
-                gamman = meff * gamman;
-                gammat = meff * gammat;
-            }
-            if (!tangentialDamping) gammat = 0.0;
-            b.putPair(p, i, j, delta, rsq, radi, radj, radsum, &v[3 * i], &v[3 * j]);
-            b.wi0[p] = omega[3 * i];
-            b.wi1[p] = omega[3 * i + 1];
-            b.wi2[p] = omega[3 * i + 2];
-            b.wj0[p] = omega[3 * j];
-            b.wj1[p] = omega[3 * j + 1];
-            b.wj2[p] = omega[3 * j + 2];
-            b.kn[p] = knTable[types];
-            b.kt[p] = ktTable[types];
-            b.gamman[p] = gamman;
-            b.gammat[p] = gammat;
-            b.mu[p] = muTable[types];
-            double *const shear = &history[shearOffset];
-            b.sh0[p] = shear[0];
-            b.sh1[p] = shear[1];
-            b.sh2[p] = shear[2];
-            b.shear[p] = shear;
-            b.flags[p] = flags;
-            if (HAS_COHESION) {
-                b.history[p] = history;
-                lanes_.gather(b, p, history);
-                b.itype[p] = itype;
-                b.jtype[p] = jtype;
-                order_.entry[order_.n++] = p;
-            }
-            if (++b.n == ContactBlock::kSize) flushBlock(pg, sidata, nlocal, newtonPair, dt, updateHistory, limitForce);
-        }
+        grain.flags = firstFlags ? firstFlags[grain.i] : NULL;
+        grain.history = firstHistory ? firstHistory[grain.i] : NULL;
+        grain.jlist = firstneigh[grain.i];
+        grain.jnum = numneigh[grain.i];
+        pairsOf(grain, pg, sidata);
     }
 
-    flushBlock(pg, sidata, nlocal, newtonPair, dt, updateHistory, limitForce);
+    flushFull(pg, sidata);
     if (HAS_COHESION) cohesion.endPass(sidata, iForces, jForces);
+}
+
+// The pairs of grain i, in the list's order: touching pairs into the block, the others within
+// LIGGGHTS' contact distance to gatherGapPair.
+//
+// Dry: a first sweep without branches finds the neighbours within that distance (in the list's
+// order). A third of a dry list is out of reach, in no pattern a branch predictor can learn; in
+// the sweep the loads overlap instead of waiting on each prediction. (A cohesive list is cut to
+// what its bridges reach, fix neighlist/bonded: nine in ten of its pairs interact, and a sweep
+// costs more than it saves: doc/performance.md 31.)
+template <typename Access>
+void FusedLinearPair<Access>::pairsOf(const PassGrain &grain, LAMMPS_NS::PairGran *pg, SurfacesIntersectData &sidata)
+{
+    const PassData &c = pass_;
+    const double *const x = c.x;
+    const int *const jlist = grain.jlist;
+    const int jnum = grain.jnum;
+    const bool sweep = !HAS_COHESION;
+    int nKept = 0;
+    int *kept = NULL;
+    if (sweep) {
+        if (static_cast<int>(kept_.size()) < jnum) kept_.resize(jnum);
+        kept = &kept_[0];
+        for (int jj = 0; jj < jnum; ++jj) {
+            const int j = jlist[jj] & NEIGHMASK;
+            const double d0 = grain.x0 - x[3 * j], d1 = grain.x1 - x[3 * j + 1], d2 = grain.x2 - x[3 * j + 2];
+            const double rsq = d0 * d0 + d1 * d1 + d2 * d2;
+            const double radsum = grain.radi + c.radius[j];
+            kept[nKept] = jj;
+            nKept += (rsq < radsum * radsum) | (rsq < c.closeFactor * radsum * radsum);
+        }
+    }
+    const int nPairs = sweep ? nKept : jnum;
+
+    for (int k = 0; k < nPairs; ++k) {
+        const int jj = sweep ? kept[k] : k;
+        const int j = jlist[jj] & NEIGHMASK;
+        const double delta[3] = {grain.x0 - x[3 * j], grain.x1 - x[3 * j + 1], grain.x2 - x[3 * j + 2]};
+        const double rsq = delta[0] * delta[0] + delta[1] * delta[1] + delta[2] * delta[2];
+        const double radj = c.radius[j];
+        const double radsum = grain.radi + radj;
+        const bool touching = rsq < radsum * radsum;
+        if (!sweep && !touching && !(rsq < c.closeFactor * radsum * radsum)) continue;
+        if (touching) {
+            gatherContact(grain, jj, j, delta, rsq, radj, radsum);
+            if (block_.n == ContactBlock::kSize) flushFull(pg, sidata);
+        } else if (gatherGapPair(grain, jj, j, delta, rsq, radj, radsum) && gap_.n == GapBlock::kSize) {
+            flushFull(pg, sidata);
+        }
+    }
+}
+
+// Touching pair jj of grain i into the block, with the damping coefficients of the normal
+// model (the effective mass is per pair; the cohesion models fused here read no masses, so
+// sidata.mi, mj, meff stay unset). The caller flushes a full block.
+template <typename Access>
+void FusedLinearPair<Access>::gatherContact(const PassGrain &grain, int jj, int j, const double *delta, double rsq,
+                                            double radj, double radsum)
+{
+    const PassData &c = pass_;
+    const int i = grain.i;
+    const int jtype = c.type[j];
+    int *const flags = grain.flags ? &grain.flags[jj] : NULL;
+    double *const history = grain.history ? &grain.history[c.dnum * jj] : NULL;
+    if (flags) *flags |= LIGGGHTS::ContactModels::CONTACT_NORMAL_MODEL;
+    ContactBlock &b = block_;
+    const int p = b.n;
+    const int types = grain.itype * c.typeStride + jtype;
+    double gamman = c.gammanTable[types];
+    double gammat = c.gammatTable[types];
+    if (!c.absoluteDamping) {
+        const double mi = c.rmass ? c.rmass[i] : c.mass[grain.itype];
+        const double mj = c.rmass ? c.rmass[j] : c.mass[jtype];
+        double meff = mi * mj / (mi + mj);
+        if (c.mask[i] & c.freezeBit) meff = mj;
+        if (c.mask[j] & c.freezeBit) meff = mi;
+        gamman = meff * gamman;
+        gammat = meff * gammat;
+    }
+    if (!c.tangentialDamping) gammat = 0.0;
+    b.putPair(p, i, j, delta, rsq, grain.radi, radj, radsum, &c.v[3 * i], &c.v[3 * j]);
+    b.wi0[p] = c.omega[3 * i];
+    b.wi1[p] = c.omega[3 * i + 1];
+    b.wi2[p] = c.omega[3 * i + 2];
+    b.wj0[p] = c.omega[3 * j];
+    b.wj1[p] = c.omega[3 * j + 1];
+    b.wj2[p] = c.omega[3 * j + 2];
+    b.kn[p] = c.knTable[types];
+    b.kt[p] = c.ktTable[types];
+    b.gamman[p] = gamman;
+    b.gammat[p] = gammat;
+    b.mu[p] = c.muTable[types];
+    double *const shear = &history[c.shearOffset];
+    b.sh0[p] = shear[0];
+    b.sh1[p] = shear[1];
+    b.sh2[p] = shear[2];
+    b.shear[p] = shear;
+    b.flags[p] = flags;
+    if (HAS_COHESION) {
+        b.history[p] = history;
+        lanes_.gather(b, p, history);
+        b.itype[p] = grain.itype;
+        b.jtype[p] = jtype;
+        order_.entry[order_.n++] = p;
+    }
+    ++b.n;
+}
+
+// Pair jj of grain i on the gap within the contact distance: the normal and tangential models'
+// surfacesClose here; a cohesion model's (the only one with a force here) with the block, the
+// pair's force applied in the list's order. Whether the pair went into the gap block (the
+// caller flushes a full one).
+template <typename Access>
+bool FusedLinearPair<Access>::gatherGapPair(const PassGrain &grain, int jj, int j, const double *delta, double rsq,
+                                            double radj, double radsum)
+{
+    using namespace LIGGGHTS::ContactModels;
+    const PassData &c = pass_;
+    int *const flags = grain.flags ? &grain.flags[jj] : NULL;
+    double *const history = grain.history ? &grain.history[c.dnum * jj] : NULL;
+    if (flags) *flags |= CONTACT_NORMAL_MODEL;
+    if (flags) *flags &= ~CONTACT_TANGENTIAL_MODEL;
+    if (history) {
+        double *const shear = &history[c.shearOffset];
+        shear[0] = 0.0;
+        shear[1] = 0.0;
+        shear[2] = 0.0;
+    }
+    if (!HAS_COHESION) return false;
+    if (!lanes_.bonded(history)) {
+        if (flags) *flags &= ~CONTACT_COHESION_MODEL;  // all its surfacesClose would do
+        return false;
+    }
+    GapBlock &g = gap_;
+    const int q = g.n;
+    lanes_.gatherGap(g, q, history);
+    g.putPair(q, grain.i, j, delta, rsq, grain.radi, radj, radsum, &c.v[3 * grain.i], &c.v[3 * j]);
+    g.itype[q] = grain.itype;
+    g.jtype[q] = c.type[j];
+    g.flags[q] = flags;
+    g.history[q] = history;
+    order_.entry[order_.n++] = ~q;
+    ++g.n;
+    return true;
 }
 
 } // namespace Wetgran

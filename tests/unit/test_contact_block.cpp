@@ -298,7 +298,8 @@ TEST(WillettLanes, GapBridgesPullWithEquation7AndEventsGoToTheModel)
         const double s = p % 11 == 0 ? 1e-8 : p % 13 == 0 ? 0.95 * bridge.sCrit : gapShare(rng) * bridge.sCrit;
         const double speed = p % 11 == 0 ? 0.01 : p % 13 == 0 ? 0.5 * (margin + s) / dt / std::sqrt(3.0) : 0.05;
         const int q = g.n;
-        if (!lanes.gatherGap(g, q, h)) continue;
+        if (!lanes.bonded(h)) continue;
+        lanes.gatherGap(g, q, h);
         slot[p] = q;
         for (int k = 0; k < 3; ++k) {
             const double e = dir[k] / len;

@@ -158,6 +158,23 @@ STUDIES = [
      "shear, 1 rank pinned to one core, fastest of 16 runs)", "build_cost_nve_gravity_fastest.csv", None, None),
     ("build_cost_paper_nve_gravity", "30b. The same in the paper quarter (2 ranks)",
      "build_cost_paper_nve_gravity_ratios.csv", None, None),
+    ("build_cost_pass_functions", "31. The fused pass's steps as functions of their own (demo quarter in steady "
+     "shear, 1 rank pinned to one core, fastest of 12 runs)", "build_cost_pass_functions_fastest.csv", None, None),
+    ("build_cost_sorting_sweep", "31b. A first sweep that sorts a cohesive list's pairs by kind: slower, not kept",
+     "build_cost_sorting_sweep_fastest.csv", None, None),
+    ("build_cost_inner_list_paper", "32. Willett's inner list (fix neighlist/bonded inner_skin 0.15 r_max) in "
+     "LIGGGHTS' list of 0.35 r_max, against 0.15 r_max without (paper quarter in steady shear, 2 ranks)",
+     "build_cost_inner_list_paper_ratios.csv", None, None),
+    ("build_cost_inner_list_demo", "32b. The same on the demo quarter (1 rank pinned to one core, fastest of 6 runs)",
+     "build_cost_inner_list_demo_fastest.csv", None, None),
+    ("same_physics_willett_skin35", "32c. Its physics (demo quarter, Willett 42 nl, 3 seeds, same packings, 2 ranks)",
+     "same_physics_willett_skin35.csv", None, None),
+    ("same_physics_willett_skin50", "32d. The same check at LIGGGHTS' skin 0.5 r_max: 3 sigma off, not adopted",
+     "same_physics_willett_skin50.csv", None, None),
+    ("build_cost_flags_one_store", "33. A pair's contact flags in one store (demo quarter in steady shear, 1 rank "
+     "pinned to one core, fastest of 12 runs)", "build_cost_flags_one_store_fastest.csv", None, None),
+    ("build_cost_flags_one_store_paper", "33b. The same in the paper quarter (2 ranks)",
+     "build_cost_flags_one_store_paper_ratios.csv", None, None),
 ]
 
 

@@ -27,6 +27,7 @@
 // The packaged fix_insert_stream_predefined.h (a premium stub that pair_gran_base.h includes)
 // derives from FixInsertStream without including its header.
 #include "fix_insert_stream.h"
+#include "neighlist/fix_neighlist_bonded.h"
 #include "pair_gran_base.h"
 #include "atom.h"
 #include "comm.h"
@@ -89,7 +90,8 @@ struct PassGrain {
     int i, itype, jnum;
     double x0, x1, x2, radi;
     const int *jlist;
-    int *flags;        // NULL before the first neighbour list, as in LIGGGHTS' loop
+    const int *places;  // the places in jlist to visit, ascending (an inner list); NULL: all
+    int *flags;         // NULL before the first neighbour list, as in LIGGGHTS' loop
     double *history;
 };
 
@@ -108,7 +110,7 @@ public:
 
     FusedLinearPair(LAMMPS_NS::LAMMPS *lmp, LAMMPS_NS::PairGran *parent, int64_t hash)
         : LAMMPS_NS::Pointers(lmp), generic_(lmp, parent, hash), forceRows_(NULL), torqueRows_(NULL), fused_(true),
-          announced_(false), setup_(), maxType_(0)
+          announced_(false), bondedList_(NULL), setup_(), maxType_(0)
     {
         block_.n = 0;
         gap_.n = 0;
@@ -141,6 +143,9 @@ public:
         // collective call: once per run), not ntypes.
         maxType_ = force->registry.max_type();
         lanes_.connect(Access::cohesion(generic_));
+        // The inner list of fix neighlist/bonded inner_skin, if the deck has one (innerList()
+        // says per pass whether it holds for this step's list).
+        bondedList_ = dynamic_cast<LAMMPS_NS::FixNeighlistBonded *>(modify->find_fix_style("neighlist/bonded", 0));
         announce();
     }
 
@@ -245,18 +250,15 @@ private:
             if (limitForce) normalContacts<true>(block);
             else normalContacts<false>(block);
             lanes_.touching(block, dt);
-            for (int p = 0; p < block.n; ++p) {
+            // (A pair the lanes did has its cohesion flag from gatherContact.)
+            for (int p = 0; p < block.n; ++p)
                 if (!Lanes::ENABLED || !block.byLane[p]) cohesionOfPair(sidata, p);
-                else if (block.flags[p]) *block.flags[p] |= LIGGGHTS::ContactModels::CONTACT_COHESION_MODEL;
-            }
             if (updateHistory) tangentialContacts<true>(block, dt);
             else tangentialContacts<false>(block, dt);
             GapBlock &gap = gap_;
             lanes_.gap(gap, dt, neighbor->contactDistanceFactor - 1.0);
-            for (int q = 0; q < gap.n; ++q) {
+            for (int q = 0; q < gap.n; ++q)  // (and on the gap, from gatherGapPair)
                 if (!Lanes::ENABLED || !gap.byLane[q]) cohesionOfGapPair(sidata, q);
-                else if (gap.flags[q]) *gap.flags[q] |= LIGGGHTS::ContactModels::CONTACT_COHESION_MODEL;
-            }
         }
         ForceData iForces, jForces;
         // (Without cohesion there are no gap forces, and the order is the block's.)
@@ -271,7 +273,6 @@ private:
                 applyPair(pg, gap_.i[q], gap_.j[q], nlocal, newtonPair, delta, iForces, jForces);
                 continue;
             }
-            if (block.flags[p]) *block.flags[p] |= LIGGGHTS::ContactModels::CONTACT_TANGENTIAL_MODEL;
             double *const shear = block.shear[p];
             shear[0] = block.sh0[p];
             shear[1] = block.sh1[p];
@@ -372,6 +373,7 @@ private:
     double *forceRows_, *torqueRows_;  // atom->f, atom->torque as one block each (flatRows)
     bool fused_;
     bool announced_;
+    LAMMPS_NS::FixNeighlistBonded *bondedList_;  // NULL: none in the deck
     LinearContactSetup setup_;
     int maxType_;
     LinearTypeTables tables_;
@@ -425,6 +427,8 @@ void FusedLinearPair<Access>::fusedPass(LAMMPS_NS::PairGran *pg, int eflag, int 
     int **firstneigh = pg->list->firstneigh;
     int **firstFlags = pg->listgranhistory->firstneigh;
     double **firstHistory = pg->listgranhistory->firstdouble;
+    // (The fix takes only cohesion models with bonds: a dry list has no inner list.)
+    const LAMMPS_NS::InnerList *inner = HAS_COHESION && bondedList_ ? bondedList_->innerList(pg->list) : NULL;
 
     // What a cohesion model is handed, as the generic loop fills it.
     SurfacesIntersectData sidata;
@@ -451,7 +455,8 @@ void FusedLinearPair<Access>::fusedPass(LAMMPS_NS::PairGran *pg, int eflag, int 
         grain.flags = firstFlags ? firstFlags[grain.i] : NULL;
         grain.history = firstHistory ? firstHistory[grain.i] : NULL;
         grain.jlist = firstneigh[grain.i];
-        grain.jnum = numneigh[grain.i];
+        grain.places = inner ? inner->places.data() + inner->start[grain.i] : NULL;
+        grain.jnum = inner ? inner->count[grain.i] : numneigh[grain.i];
         pairsOf(grain, pg, sidata);
     }
 
@@ -492,7 +497,7 @@ void FusedLinearPair<Access>::pairsOf(const PassGrain &grain, LAMMPS_NS::PairGra
     const int nPairs = sweep ? nKept : jnum;
 
     for (int k = 0; k < nPairs; ++k) {
-        const int jj = sweep ? kept[k] : k;
+        const int jj = sweep ? kept[k] : grain.places ? grain.places[k] : k;
         const int j = jlist[jj] & NEIGHMASK;
         const double delta[3] = {grain.x0 - x[3 * j], grain.x1 - x[3 * j + 1], grain.x2 - x[3 * j + 2]};
         const double rsq = delta[0] * delta[0] + delta[1] * delta[1] + delta[2] * delta[2];
@@ -521,7 +526,6 @@ void FusedLinearPair<Access>::gatherContact(const PassGrain &grain, int jj, int 
     const int jtype = c.type[j];
     int *const flags = grain.flags ? &grain.flags[jj] : NULL;
     double *const history = grain.history ? &grain.history[c.dnum * jj] : NULL;
-    if (flags) *flags |= LIGGGHTS::ContactModels::CONTACT_NORMAL_MODEL;
     ContactBlock &b = block_;
     const int p = b.n;
     const int types = grain.itype * c.typeStride + jtype;
@@ -562,6 +566,12 @@ void FusedLinearPair<Access>::gatherContact(const PassGrain &grain, int jj, int 
         b.jtype[p] = jtype;
         order_.entry[order_.n++] = p;
     }
+    // The flags the normal and tangential models set, and (with lanes) the cohesion model's for
+    // a bridged pair, which it sets whatever else it does (surfacesIntersect): one store, as the
+    // bits only add up and no model reads them in between.
+    using namespace LIGGGHTS::ContactModels;
+    const bool bridged = Lanes::ENABLED && HAS_COHESION && b.bond[p] != 0.0;
+    if (flags) *flags |= CONTACT_NORMAL_MODEL | CONTACT_TANGENTIAL_MODEL | (bridged ? CONTACT_COHESION_MODEL : 0);
     ++b.n;
 }
 
@@ -577,19 +587,24 @@ bool FusedLinearPair<Access>::gatherGapPair(const PassGrain &grain, int jj, int 
     const PassData &c = pass_;
     int *const flags = grain.flags ? &grain.flags[jj] : NULL;
     double *const history = grain.history ? &grain.history[c.dnum * jj] : NULL;
-    if (flags) *flags |= CONTACT_NORMAL_MODEL;
-    if (flags) *flags &= ~CONTACT_TANGENTIAL_MODEL;
     if (history) {
         double *const shear = &history[c.shearOffset];
         shear[0] = 0.0;
         shear[1] = 0.0;
         shear[2] = 0.0;
     }
-    if (!HAS_COHESION) return false;
-    if (!lanes_.bonded(history)) {
-        if (flags) *flags &= ~CONTACT_COHESION_MODEL;  // all its surfacesClose would do
+    // The normal model's flag set and the tangential model's cleared; with lanes, the cohesion
+    // model's as its surfacesClose leaves it, unless it goes to the model (a rupture clears it).
+    const int normalOnly = flags ? (*flags | CONTACT_NORMAL_MODEL) & ~CONTACT_TANGENTIAL_MODEL : 0;
+    if (!HAS_COHESION) {
+        if (flags) *flags = normalOnly;
         return false;
     }
+    if (!lanes_.bonded(history)) {
+        if (flags) *flags = normalOnly & ~CONTACT_COHESION_MODEL;  // all its surfacesClose would do
+        return false;
+    }
+    if (flags) *flags = Lanes::ENABLED ? normalOnly | CONTACT_COHESION_MODEL : normalOnly;
     GapBlock &g = gap_;
     const int q = g.n;
     lanes_.gatherGap(g, q, history);

@@ -3,6 +3,7 @@
 #include <mpi.h>
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "neighbor.h"
 #include "pair_gran.h"
 #include "pair_history_names.h"
+#include "update.h"
 #include "run_time_styles.h"
 
 using namespace LAMMPS_NS;
@@ -39,14 +41,23 @@ inline bool allZero(const double *values, int n)
 } // namespace
 
 FixNeighlistBonded::FixNeighlistBonded(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), listed_(0.0), kept_(0.0)
+    Fix(lmp, narg, arg), listed_(0.0), kept_(0.0), innerSkin_(0.0), innerOf_(0), innerStep_(-1), innerPairs_(0.0),
+    innerMade_(0.0)
 {
-    if (narg != 3)
-        error->all(FLERR, "fix neighlist/bonded takes no arguments: fix ID all neighlist/bonded");
+    const char *const usage = "fix ID all neighlist/bonded [inner_skin S]";
+    if (narg != 3 && !(narg == 5 && std::string(arg[3]) == "inner_skin"))
+        error->all(FLERR, (std::string("fix neighlist/bonded: expected ") + usage).c_str());
+    if (narg == 5) {
+        char *end = 0;
+        innerSkin_ = std::strtod(arg[4], &end);
+        if (end == arg[4] || *end != '\0' || !(innerSkin_ > 0.0))
+            error->all(FLERR, (std::string("fix neighlist/bonded: inner_skin must be a length > 0 and at most the "
+                                           "neighbour skin (got '") + arg[4] + "')").c_str());
+    }
     if (igroup != 0)
         error->all(FLERR, "fix neighlist/bonded: the group must be all (it cuts the pair style's one list)");
     vector_flag = 1;
-    size_vector = 2;
+    size_vector = 4;
     global_freq = 1;
     extvector = 0;
 }
@@ -70,16 +81,39 @@ void FixNeighlistBonded::init()
         error->all(FLERR, "fix neighlist/bonded: the pair style's cohesion model must be willett/capillary "
                           "or linear/irreversible (bonds formed at contact); with other models pairs apart "
                           "may interact without a bond, so the list must stay as LIGGGHTS builds it");
+    if (innerSkin_ > neighbor->skin) {
+        char message[256];
+        std::snprintf(message, sizeof message,
+                      "fix neighlist/bonded: inner_skin (%g) must be > 0 and at most the neighbour skin (%g)",
+                      innerSkin_, neighbor->skin);
+        error->all(FLERR, message);
+    }
+    innerStep_ = -1;
+    innerMade_ = 0.0;
 }
 
 void FixNeighlistBonded::setup_pre_force(int)
 {
     trim();
+    if (innerSkin_ > 0.0) makeInner();
 }
 
 void FixNeighlistBonded::pre_force(int)
 {
-    trim();
+    if (neighbor->ago == 0) {
+        trim();
+        if (innerSkin_ > 0.0) makeInner();
+        return;
+    }
+    if (innerSkin_ <= 0.0) return;
+    if (movedHalfInnerSkin()) makeInner();
+    else innerStep_ = update->ntimestep;
+}
+
+const InnerList *FixNeighlistBonded::innerList(const NeighList *list) const
+{
+    if (innerSkin_ <= 0.0 || list != innerOf_ || innerStep_ != update->ntimestep) return 0;
+    return &inner_;
 }
 
 // After each build (neighbor->ago == 0: the list is cut in place, and between builds LIGGGHTS
@@ -133,11 +167,75 @@ void FixNeighlistBonded::trim()
     kept_ = static_cast<double>(kept);
 }
 
+// The inner list: the cut of trim() with inner_skin for a skin, as places in LIGGGHTS' list (which
+// keeps its pairs). A pair of it left out has no history and lies beyond r_i + r_j + S, or lies
+// beyond (r_i + r_j) * contactDistanceFactor + S: until a grain has moved S/2 it can neither
+// touch nor come within the contact distance, so the pair loop would do nothing to it but set
+// the contact flag of a pair without history on the gap, which no force reads (trim()).
+void FixNeighlistBonded::makeInner()
+{
+    NeighList *list = force->pair->list;
+    NeighList *history = list ? list->listgranhistory : 0;
+    if (!history)
+        error->one(FLERR, "fix neighlist/bonded: the pair style's neighbour list has no contact history");
+    double **x = atom->x;
+    const double *radius = atom->radius;
+    const double skin = innerSkin_, factor = neighbor->contactDistanceFactor;
+    const int dnum = history->dnum;
+    const int nlocal = atom->nlocal;
+    inner_.start.assign(nlocal, 0);
+    inner_.count.assign(nlocal, 0);
+    inner_.places.clear();
+    for (int ii = 0; ii < list->inum; ++ii) {
+        const int i = list->ilist[ii];
+        const int *const neighbours = list->firstneigh[i];
+        const double *const values = history->firstdouble[i];
+        const double xi = x[i][0], yi = x[i][1], zi = x[i][2], ri = radius[i];
+        inner_.start[i] = static_cast<int>(inner_.places.size());
+        for (int jj = 0; jj < list->numneigh[i]; ++jj) {
+            const int j = neighbours[jj] & NEIGHMASK;
+            const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
+            const double radsum = ri + radius[j];
+            const double reach = allZero(values + jj * dnum, dnum) ? radsum + skin : radsum * factor + skin;
+            if (dx * dx + dy * dy + dz * dz < reach * reach) inner_.places.push_back(jj);
+        }
+        inner_.count[i] = static_cast<int>(inner_.places.size()) - inner_.start[i];
+    }
+    innerX_.resize(3 * static_cast<size_t>(nlocal));
+    for (int i = 0; i < nlocal; ++i)
+        for (int k = 0; k < 3; ++k) innerX_[3 * i + k] = x[i][k];
+    innerOf_ = list;
+    innerStep_ = update->ntimestep;
+    innerPairs_ = static_cast<double>(inner_.places.size());
+    innerMade_ += 1.0;
+}
+
+// Whether a grain on any rank has moved half the inner skin since the inner list was made (a
+// ghost is another rank's grain, or an image of one). Collective. The trigger is a millionth
+// short of S/2, so that rounding cannot let a pair close by S.
+bool FixNeighlistBonded::movedHalfInnerSkin() const
+{
+    const int nlocal = atom->nlocal;
+    int moved = static_cast<int>(innerX_.size()) != 3 * nlocal;
+    if (!moved) {
+        double **x = atom->x;
+        const double half = 0.5 * innerSkin_ * (1.0 - 1e-6), trigger = half * half;
+        for (int i = 0; i < nlocal; ++i) {
+            const double dx = x[i][0] - innerX_[3 * i], dy = x[i][1] - innerX_[3 * i + 1],
+                         dz = x[i][2] - innerX_[3 * i + 2];
+            moved |= dx * dx + dy * dy + dz * dz > trigger;
+        }
+    }
+    int anywhere = 0;
+    MPI_Allreduce(&moved, &anywhere, 1, MPI_INT, MPI_MAX, world);
+    return anywhere != 0;
+}
+
 double FixNeighlistBonded::compute_vector(int n)
 {
-    double local[2] = {listed_, kept_}, total[2];
-    MPI_Allreduce(local, total, 2, MPI_DOUBLE, MPI_SUM, world);
-    return total[n];
+    double local[3] = {listed_, kept_, innerPairs_}, total[3];
+    MPI_Allreduce(local, total, 3, MPI_DOUBLE, MPI_SUM, world);
+    return n < 3 ? total[n] : innerMade_;
 }
 
 namespace Wetgran {

@@ -2,7 +2,7 @@
 // the next rebuild, for cohesion styles whose forces beyond contact need a bond formed at contact
 // (willett/capillary, linear/irreversible).
 //
-//   fix ID all neighlist/bonded
+//   fix ID all neighlist/bonded [inner_skin S]
 //
 // LIGGGHTS lists every pair out to (r_i + r_j) * contactDistanceFactor + skin: one factor for all
 // pairs, set by the smallest pair's bond range (neigh_gran.cpp). A pair without a bond only
@@ -14,15 +14,32 @@
 // trajectory is the same to the last bit (tests/decks/test_neighlist_bonded.py), at the cost of
 // the dry list plus the bonded pairs on the gap.
 //
-// Global vector (thermo: f_ID[1], f_ID[2]), summed over the ranks, for the last rebuild:
-//   [1] pairs LIGGGHTS listed   [2] pairs kept
+// inner_skin S (a length, 0 < S <= the neighbour skin): the same cut with skin S, kept as a list
+// of places in LIGGGHTS' list (InnerList) that the fused pair loop walks instead of the whole
+// list, made anew whenever a grain has moved S/2 since it was made (and at each rebuild). So
+// LIGGGHTS' list can take a thick skin and be rebuilt rarely, while the pair loop sees what a
+// thin one would hold. The same trajectory again, bit for bit.
+//
+// Global vector (thermo: f_ID[1] ... f_ID[4]), [1]-[3] summed over the ranks:
+//   [1] pairs LIGGGHTS listed at its last rebuild   [2] pairs kept
+//   [3] pairs in the inner list at its last making  [4] inner lists made in this run (every rank the same)
 // See doc/fix_neighlist_bonded.md.
 #ifndef WETGRAN_FIX_NEIGHLIST_BONDED_H
 #define WETGRAN_FIX_NEIGHLIST_BONDED_H
 
+#include <vector>
+
 #include "fix.h"
 
 namespace LAMMPS_NS {
+
+class NeighList;
+
+// For owned grain i: count[i] places jj in its row of LIGGGHTS' list, ascending, from
+// places[start[i]].
+struct InnerList {
+    std::vector<int> start, count, places;
+};
 
 class FixNeighlistBonded : public Fix {
 public:
@@ -34,10 +51,22 @@ public:
     virtual void pre_force(int);
     virtual double compute_vector(int);
 
+    // The inner list for `list` at this step; NULL without inner_skin, or if it was not checked
+    // for this step (then the whole list is to be walked).
+    const InnerList *innerList(const NeighList *list) const;
+
 private:
     void trim();
+    void makeInner();
+    bool movedHalfInnerSkin() const;
 
     double listed_, kept_;  // this rank's pairs at that build
+    double innerSkin_;      // 0: no inner list
+    InnerList inner_;
+    const NeighList *innerOf_;
+    bigint innerStep_;              // the step the inner list was last made or checked for
+    std::vector<double> innerX_;    // the owned grains' positions when it was made
+    double innerPairs_, innerMade_;
 };
 
 } // namespace LAMMPS_NS

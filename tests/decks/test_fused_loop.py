@@ -3,7 +3,9 @@
 gives the same trajectory to the last bit (restart files and write_data packings compared byte
 for byte) for the filling, for dry, linear/irreversible and willett/capillary shearing, and on 2
 ranks in a periodic sector. A change of one part in 1e6 of the friction coefficient gives other
-bytes, so the comparison can fail."""
+bytes, so the comparison can fail. (Willett's deck runs the fused loop over fix neighlist/bonded's
+inner list: compared here without it, -var inner_skin_frac 0, and in
+test_the_inner_list_keeps_the_dumps_to_the_last_bit with it.)"""
 import filecmp
 import os
 import re
@@ -52,10 +54,11 @@ def test_the_filling_is_the_same_to_the_last_bit(fills):
 def test_the_shear_is_the_same_to_the_last_bit(liggghts, fills, model, cohesion):
     work, _ = fills
     outs = {}
+    model_vars = {"inner_skin_frac": 0} if model == "willett" else {}
     for loop in (1, 0):
         outs[loop] = str(work / "{}_{}".format(model, loop))
         output = run_splitbottom(liggghts, work, scene="tiny", model=model, fill=0, out=outs[loop],
-                                 packing_dir=work / "packings1", restart_every=600, fused_loop=loop)
+                                 packing_dir=work / "packings1", restart_every=600, fused_loop=loop, **model_vars)
         assert ANNOUNCE.search(output).group(1) == cohesion
     names = restart_files(outs[1])
     assert len(names) == 2
@@ -66,12 +69,38 @@ def test_the_shear_is_the_same_to_the_last_bit(liggghts, fills, model, cohesion)
 def test_two_ranks_in_a_sector_are_the_same_to_the_last_bit(liggghts, tmp_path, model):
     """Dry runs its contacts in blocks (fused/contact_block.h), Willett pair by pair: both keep the bits."""
     outs = {}
+    model_vars = {"inner_skin_frac": 0} if model == "willett" else {}
     for loop in (1, 0):
         outs[loop] = str(tmp_path / "{}_{}".format(model, loop))
         run_splitbottom(liggghts, tmp_path, nprocs=2, scene="tiny", model=model, sector=90, out=outs[loop],
-                        packing_dir=tmp_path / "packings{}".format(loop), restart_every=600, fused_loop=loop)
+                        packing_dir=tmp_path / "packings{}".format(loop), restart_every=600, fused_loop=loop,
+                        **model_vars)
     same_files(str(tmp_path / "packings1"), str(tmp_path / "packings0"), ["tiny_sector90.data"])
     same_files(outs[1], outs[0], restart_files(outs[1]))
+
+
+def dumps(out):
+    return sorted(n for n in os.listdir(out) if n.endswith(".dump"))
+
+
+@pytest.mark.parametrize("nprocs", [1, 2])
+def test_the_inner_list_keeps_the_dumps_to_the_last_bit(liggghts, fills, nprocs):
+    """Willett's deck as it is (the fused loop over fix neighlist/bonded's inner list) against the
+    fused loop and LIGGGHTS' loop over the whole cut list, in a 90 degree sector: every particle,
+    contact and wall-contact dump the same to the byte. (Restart files may differ: a pair without
+    history on the gap outside the inner list keeps its contact flag, so LIGGGHTS may store one
+    zero history more or less; doc/fix_neighlist_bonded.md.)"""
+    work, _ = fills
+    outs = {}
+    for name, extra in (("inner", {}), ("whole", {"inner_skin_frac": 0}), ("liggghts", {"inner_skin_frac": 0,
+                                                                                        "fused_loop": 0})):
+        outs[name] = str(work / "inner{}_{}".format(nprocs, name))
+        run_splitbottom(liggghts, work, nprocs=nprocs, scene="tiny", model="willett", sector=90, out=outs[name],
+                        packing_dir=work / "packings_sector", **extra)
+    names = dumps(outs["inner"])
+    assert len([n for n in names if n.startswith("contacts.")]) >= 2
+    same_files(outs["inner"], outs["whole"], names)
+    same_files(outs["inner"], outs["liggghts"], names)
 
 
 def test_a_different_trajectory_gives_other_bytes(liggghts, fills):

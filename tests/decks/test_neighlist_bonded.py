@@ -3,6 +3,7 @@ can interact before the next rebuild leaves the trajectory unchanged to the last
 exactly the pairs within the dry reach plus those with a contact history, and refuses the
 models it cannot serve."""
 import os
+import re
 
 import numpy as np
 import pytest
@@ -25,6 +26,16 @@ def _thermo_pairs(out):
     return rows[:, 0], rows[:, 1]
 
 
+def _thermo_inner(out):
+    """(pairs in the inner list at its last making, inner lists made), every 1000 steps."""
+    rows = np.loadtxt(out + ".thermo", ndmin=2)
+    return rows[:, 2], rows[:, 3]
+
+
+def _builds(log):
+    return int(re.search(r"Neighbor list builds = (\d+)", log).group(1))
+
+
 @pytest.mark.parametrize("cohesion", ["willett/capillary", "linear/irreversible"])
 def test_same_trajectory_to_the_bit(liggghts, tmp_path, cohesion):
     _, plain = _run(liggghts, tmp_path / "plain", trim=0, cohesion=cohesion)
@@ -41,6 +52,33 @@ def test_same_trajectory_on_two_ranks(liggghts, tmp_path):
     _, plain = _run(liggghts, tmp_path / "plain", nprocs=2, trim=0, steps=15000)
     _, trimmed = _run(liggghts, tmp_path / "trimmed", nprocs=2, trim=1, steps=15000)
     with open(plain) as a, open(trimmed) as b:
+        assert a.read() == b.read()
+
+
+@pytest.mark.parametrize("cohesion", ["willett/capillary", "linear/irreversible"])
+def test_inner_list_same_trajectory_to_the_bit(liggghts, tmp_path, cohesion):
+    """The fused pair loop walking the fix's inner list (a quarter of the skin) against it walking
+    the whole cut list. (Either of two faults made on purpose, the inner reach of a pair without
+    history without the inner skin, or a trigger at twice the inner skin, changes the trajectory
+    of the Willett case within 10,000 steps.)"""
+    common = dict(trim=1, fused=1, cohesion=cohesion, steps=10000)
+    log_whole, whole = _run(liggghts, tmp_path / "whole", inner_skin_frac=0, **common)
+    log_inner, inner = _run(liggghts, tmp_path / "inner", inner_skin_frac=0.1, **common)
+    assert "the fused pair loop" in log_inner
+    with open(whole) as a, open(inner) as b:
+        assert a.read() == b.read()
+    _, kept = _thermo_pairs(inner)
+    pairs, made = _thermo_inner(inner)
+    assert 0 < pairs[-1] < kept[-1], (pairs, kept)
+    # Made anew between LIGGGHTS' rebuilds, not only at them.
+    assert made[-1] > 2 * _builds(log_inner), (made[-1], _builds(log_inner))
+
+
+def test_inner_list_same_trajectory_on_two_ranks(liggghts, tmp_path):
+    common = dict(trim=1, fused=1, steps=15000)
+    _, whole = _run(liggghts, tmp_path / "whole", nprocs=2, inner_skin_frac=0, **common)
+    _, inner = _run(liggghts, tmp_path / "inner", nprocs=2, inner_skin_frac=0.1, **common)
+    with open(whole) as a, open(inner) as b:
         assert a.read() == b.read()
 
 
@@ -82,7 +120,9 @@ def test_keeps_dry_reach_and_pairs_with_history(liggghts, tmp_path):
 @pytest.mark.parametrize("deck,message", [
     ("cohesion sjkr", "cohesion model must be willett/capillary or linear/irreversible"),
     ("group", "the group must be all"),
-    ("argument", "takes no arguments"),
+    ("argument", "expected fix ID all neighlist/bonded [inner_skin S]"),
+    ("inner_skin 0", "inner_skin must be a length > 0 and at most the neighbour skin (got '0')"),
+    ("inner_skin thick", "inner_skin (0.00025) must be > 0 and at most the neighbour skin (0.0002)"),
 ])
 def test_refuses(liggghts, tmp_path, deck, message):
     text = open(DECK).read()
@@ -92,11 +132,16 @@ def test_refuses(liggghts, tmp_path, deck, message):
                             "peratomtypepair 2 1e3 1e3 1e3 1e3\nfix m_kc all")
     elif deck == "group":
         variables = {"trim": 1}
-        text = text.replace('if "${trim} == 1"', 'group walls type 2\nif "${trim} == 1"')
+        text = text.replace("variable inner_skin equal", "group walls type 2\nvariable inner_skin equal")
         text = text.replace("fix trim all neighlist/bonded", "fix trim walls neighlist/bonded")
-    else:
+    elif deck == "argument":
         variables = {"trim": 1}
-        text = text.replace("fix trim all neighlist/bonded", "fix trim all neighlist/bonded 0.001")
+        text = text.replace('"fix trim all neighlist/bonded"', '"fix trim all neighlist/bonded 0.001"')
+    elif deck == "inner_skin 0":
+        variables = {"trim": 1, "fused": 1}
+        text = text.replace('"fix trim all neighlist/bonded"', '"fix trim all neighlist/bonded inner_skin 0"')
+    else:
+        variables = {"trim": 1, "fused": 1, "inner_skin_frac": 0.5}  # skin 0.4 r
     altered = tmp_path / "in.altered"
     altered.write_text(text)
     variables.update(out=str(tmp_path / "final.txt"), steps=10)

@@ -171,6 +171,8 @@ STUDIES = [
      "same_physics_willett_skin35.csv", None, None),
     ("same_physics_willett_skin50", "32d. The same check at LIGGGHTS' skin 0.5 r_max: 3 sigma off, not adopted",
      "same_physics_willett_skin50.csv", None, None),
+    ("build_cost_inner_list_local", "32e. The inner list's displacement test per rank against one collective test "
+     "(paper quarter in steady shear, 2 ranks)", "build_cost_inner_list_local_ratios.csv", None, None),
     ("build_cost_flags_one_store", "33. A pair's contact flags in one store (demo quarter in steady shear, 1 rank "
      "pinned to one core, fastest of 12 runs)", "build_cost_flags_one_store_fastest.csv", None, None),
     ("build_cost_flags_one_store_paper", "33b. The same in the paper quarter (2 ranks)",

@@ -201,8 +201,9 @@ void FixNeighlistBonded::makeInner()
         }
         inner_.count[i] = static_cast<int>(inner_.places.size()) - inner_.start[i];
     }
-    innerX_.resize(3 * static_cast<size_t>(nlocal));
-    for (int i = 0; i < nlocal; ++i)
+    const int nall = nlocal + atom->nghost;
+    innerX_.resize(3 * static_cast<size_t>(nall));
+    for (int i = 0; i < nall; ++i)
         for (int k = 0; k < 3; ++k) innerX_[3 * i + k] = x[i][k];
     innerOf_ = list;
     innerStep_ = update->ntimestep;
@@ -210,32 +211,31 @@ void FixNeighlistBonded::makeInner()
     innerMade_ += 1.0;
 }
 
-// Whether a grain on any rank has moved half the inner skin since the inner list was made (a
-// ghost is another rank's grain, or an image of one). Collective. The trigger is a millionth
-// short of S/2, so that rounding cannot let a pair close by S.
+// Whether a grain of this rank's, owned or ghost, has moved half the inner skin since the inner
+// list was made. Each rank decides for its own list, without a collective call (one more per
+// step would make the ranks wait for each other once more per step). Between LIGGGHTS' rebuilds
+// the ghosts keep their places in the arrays. The trigger is a millionth short of S/2, so that
+// rounding cannot let a pair close by S.
 bool FixNeighlistBonded::movedHalfInnerSkin() const
 {
-    const int nlocal = atom->nlocal;
-    int moved = static_cast<int>(innerX_.size()) != 3 * nlocal;
-    if (!moved) {
-        double **x = atom->x;
-        const double half = 0.5 * innerSkin_ * (1.0 - 1e-6), trigger = half * half;
-        for (int i = 0; i < nlocal; ++i) {
-            const double dx = x[i][0] - innerX_[3 * i], dy = x[i][1] - innerX_[3 * i + 1],
-                         dz = x[i][2] - innerX_[3 * i + 2];
-            moved |= dx * dx + dy * dy + dz * dz > trigger;
-        }
+    const int nall = atom->nlocal + atom->nghost;
+    if (static_cast<int>(innerX_.size()) != 3 * nall) return true;
+    double **x = atom->x;
+    const double half = 0.5 * innerSkin_ * (1.0 - 1e-6), trigger = half * half;
+    int moved = 0;
+    for (int i = 0; i < nall; ++i) {
+        const double dx = x[i][0] - innerX_[3 * i], dy = x[i][1] - innerX_[3 * i + 1],
+                     dz = x[i][2] - innerX_[3 * i + 2];
+        moved |= dx * dx + dy * dy + dz * dz > trigger;
     }
-    int anywhere = 0;
-    MPI_Allreduce(&moved, &anywhere, 1, MPI_INT, MPI_MAX, world);
-    return anywhere != 0;
+    return moved != 0;
 }
 
 double FixNeighlistBonded::compute_vector(int n)
 {
-    double local[3] = {listed_, kept_, innerPairs_}, total[3];
-    MPI_Allreduce(local, total, 3, MPI_DOUBLE, MPI_SUM, world);
-    return n < 3 ? total[n] : innerMade_;
+    double local[4] = {listed_, kept_, innerPairs_, innerMade_}, total[4];
+    MPI_Allreduce(local, total, 4, MPI_DOUBLE, MPI_SUM, world);
+    return total[n];
 }
 
 namespace Wetgran {

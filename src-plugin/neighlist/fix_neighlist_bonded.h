@@ -20,9 +20,9 @@
 // LIGGGHTS' list can take a thick skin and be rebuilt rarely, while the pair loop sees what a
 // thin one would hold. The same trajectory again, bit for bit.
 //
-// Global vector (thermo: f_ID[1] ... f_ID[4]), [1]-[3] summed over the ranks:
+// Global vector (thermo: f_ID[1] ... f_ID[4]), summed over the ranks:
 //   [1] pairs LIGGGHTS listed at its last rebuild   [2] pairs kept
-//   [3] pairs in the inner list at its last making  [4] inner lists made in this run (every rank the same)
+//   [3] pairs in the inner list at its last making  [4] inner lists made in this run
 // See doc/fix_neighlist_bonded.md.
 #ifndef WETGRAN_FIX_NEIGHLIST_BONDED_H
 #define WETGRAN_FIX_NEIGHLIST_BONDED_H
@@ -65,7 +65,7 @@ private:
     InnerList inner_;
     const NeighList *innerOf_;
     bigint innerStep_;              // the step the inner list was last made or checked for
-    std::vector<double> innerX_;    // the owned grains' positions when it was made
+    std::vector<double> innerX_;    // the positions of this rank's grains (owned, ghosts) when it was made
     double innerPairs_, innerMade_;
 };
 

@@ -82,6 +82,22 @@ def test_inner_list_same_trajectory_on_two_ranks(liggghts, tmp_path):
         assert a.read() == b.read()
 
 
+def test_inner_list_follows_the_ghosts(liggghts, tmp_path):
+    """inputs/verify/in.inner_list_ghosts: a grain at rest on rank 0 and one coming at it from rank
+    1, a ghost on rank 0; LIGGGHTS' list is not rebuilt before they touch, so rank 0 must make its
+    inner list anew on the ghost's motion. (Watching the owned grains only, a fault made on
+    purpose, gives other bytes here and passes the pour above.)"""
+    deck = os.path.join(run_cases.HERE, "in.inner_list_ghosts")
+    outs = {}
+    for frac in (0, 0.02):
+        outs[frac] = str(tmp_path / "final_{}.txt".format(frac))
+        run_cases.run_deck(liggghts, deck, {"inner_skin_frac": frac, "out": outs[frac]}, str(tmp_path), nprocs=2)
+    grains = np.loadtxt(open(outs[0]).read().splitlines()[-2:])  # the last snapshot's two grains
+    assert grains[0, 6] < -0.1, grains  # the grain at rest was hit
+    with open(outs[0]) as a, open(outs[0.02]) as b:
+        assert a.read() == b.read()
+
+
 def _last_snapshot(path):
     lines = open(path).read().splitlines()
     start = max(k for k, line in enumerate(lines) if line.startswith("ITEM: ATOMS")) + 1

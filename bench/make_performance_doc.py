@@ -177,6 +177,12 @@ STUDIES = [
      "pinned to one core, fastest of 12 runs)", "build_cost_flags_one_store_fastest.csv", None, None),
     ("build_cost_flags_one_store_paper", "33b. The same in the paper quarter (2 ranks)",
      "build_cost_flags_one_store_paper_ratios.csv", None, None),
+    ("build_cost_session_paper", "34. This session's changes together against the last session's (paper quarter "
+     "in steady shear, 2 ranks)", "build_cost_session_paper_ratios.csv", None, None),
+    ("build_cost_session_demo_31_33", "34b. The same on the demo quarter (1 rank pinned to one core, fastest of 12 "
+     "runs)", "build_cost_session_demo_31_33_fastest.csv", None, None),
+    ("build_cost_ranks_session", "34c. 1 -> 2 ranks with this session's build (paper quarter in steady shear)",
+     "build_cost_ranks_session.csv", ["model", "nprocs", "round", "build", "seconds", "grain_steps_per_s"], None),
 ]
 
 

@@ -1,7 +1,8 @@
 """fix neighlist/bonded (doc/fix_neighlist_bonded.md): cutting the pair list to the pairs that
 can interact before the next rebuild leaves the trajectory unchanged to the last bit, keeps
 exactly the pairs within the dry reach plus those with a contact history, and refuses the
-models it cannot serve."""
+models it cannot serve; its inner list (inner_skin), which the fused pair loop walks, leaves the
+trajectory unchanged too, on 1 and 2 ranks, also when only a ghost's motion calls for a new one."""
 import os
 import re
 

@@ -183,6 +183,8 @@ STUDIES = [
      "runs)", "build_cost_session_demo_31_33_fastest.csv", None, None),
     ("build_cost_ranks_session", "34c. 1 -> 2 ranks with this session's build (paper quarter in steady shear)",
      "build_cost_ranks_session.csv", ["model", "nprocs", "round", "build", "seconds", "grain_steps_per_s"], None),
+    ("profile_paper_session", "34d. Where Willett's extra time goes in the paper quarter (2 ranks, perf samples "
+     "grouped)", "profile_paper_session.csv", None, None),
 ]
 
 

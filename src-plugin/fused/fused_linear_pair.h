@@ -213,6 +213,8 @@ private:
                        double radsum);
     bool gatherGapPair(const PassGrain &grain, int jj, int j, const double *delta, double rsq, double radj,
                        double radsum);
+    // (pass_'s switches handed to flushBlock as arguments: read from pass_ inside it, GCC
+    // allocated the pass's registers otherwise and Willett ran 0.95-0.97x, demo quarter, 8 rounds.)
     void flushFull(LAMMPS_NS::PairGran *pg, SurfacesIntersectData &sidata)
     {
         flushBlock(pg, sidata, pass_.nlocal, pass_.newtonPair, pass_.dt, pass_.updateHistory, pass_.limitForce);

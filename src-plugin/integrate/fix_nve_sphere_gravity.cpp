@@ -1,8 +1,6 @@
 #include "integrate/fix_nve_sphere_gravity.h"
 
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
 #include <cstring>
 #include <string>
 
@@ -10,6 +8,7 @@
 #include "domain.h"
 #include "error.h"
 #include "modify.h"
+#include "parse_number.h"
 #include "run_time_styles.h"
 #include "update.h"
 
@@ -19,14 +18,6 @@ namespace {
 
 const char *const kStyle = "nve/sphere/gravity";
 const char *const kUsage = "fix ID group nve/sphere/gravity MAGNITUDE vector X Y Z";
-
-bool parseNumber(const char *text, double &value)
-{
-    char *end = NULL;
-    errno = 0;
-    value = std::strtod(text, &end);
-    return end != text && *end == '\0' && errno == 0 && std::isfinite(value);
-}
 
 // nve/sphere's own arguments (the fix's ID, group and style): its keywords are not offered.
 const int kNveArgs = 3;
@@ -39,11 +30,11 @@ FixNVESphereGravity::FixNVESphereGravity(LAMMPS *lmp, int narg, char **arg) :
     if (narg != 8 || std::strcmp(arg[4], "vector") != 0)
         error->all(FLERR, (std::string("fix nve/sphere/gravity: expected ") + kUsage).c_str());
     double magnitude, direction[3];
-    if (!parseNumber(arg[3], magnitude))
+    if (!wetgran::parseFiniteNumber(arg[3], magnitude))
         error->all(FLERR, (std::string("fix nve/sphere/gravity: MAGNITUDE (the gravitational "
                                        "acceleration) must be a finite number (got ") + arg[3] + ")").c_str());
     for (int k = 0; k < 3; ++k)
-        if (!parseNumber(arg[5 + k], direction[k]))
+        if (!wetgran::parseFiniteNumber(arg[5 + k], direction[k]))
             error->all(FLERR, (std::string("fix nve/sphere/gravity: the direction vector's components "
                                            "must be finite numbers (got ") + arg[5 + k] + ")").c_str());
     // As fix gravity's vector style (set_acceleration): the direction normalized, then scaled.

@@ -14,6 +14,7 @@
 #include "lammps.h"
 #include "laws/liquid_migration.h"
 #include "modify.h"
+#include "parse_number.h"
 
 using namespace LAMMPS_NS;
 using namespace LAMMPS_NS::FixConst;
@@ -45,9 +46,8 @@ FixLiquidMigration::FixLiquidMigration(LAMMPS *lmp, int narg, char **arg) :
     }
     filmFraction_.assign(ntypes + 1, 0.0);
     for (int t = 1; t <= ntypes; ++t) {
-        char *end = NULL;
-        const double f = std::strtod(arg[3 + t], &end);
-        if (end == arg[3 + t] || *end != '\0' || !(f >= 0.0) || !std::isfinite(f)) {
+        double f = 0.0;
+        if (!wetgran::parseFiniteNumber(arg[3 + t], f) || !(f >= 0.0)) {
             char msg[256];
             std::snprintf(msg, sizeof(msg),
                           "fix liquid/migration: film_fraction of atom type %d (film volume over grain "

@@ -3,7 +3,6 @@
 #include <mpi.h>
 #include <algorithm>
 #include <cstdio>
-#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -15,6 +14,7 @@
 #include "neighbor.h"
 #include "pair_gran.h"
 #include "pair_history_names.h"
+#include "parse_number.h"
 #include "update.h"
 #include "run_time_styles.h"
 
@@ -48,9 +48,7 @@ FixNeighlistBonded::FixNeighlistBonded(LAMMPS *lmp, int narg, char **arg) :
     if (narg != 3 && !(narg == 5 && std::string(arg[3]) == "inner_skin"))
         error->all(FLERR, (std::string("fix neighlist/bonded: expected ") + usage).c_str());
     if (narg == 5) {
-        char *end = 0;
-        innerSkin_ = std::strtod(arg[4], &end);
-        if (end == arg[4] || *end != '\0' || !(innerSkin_ > 0.0))
+        if (!wetgran::parseFiniteNumber(arg[4], innerSkin_) || !(innerSkin_ > 0.0))
             error->all(FLERR, (std::string("fix neighlist/bonded: inner_skin must be a length > 0 and at most the "
                                            "neighbour skin (got '") + arg[4] + "')").c_str());
     }

@@ -28,7 +28,8 @@ struct NoLanes {
     template <typename Model>
     void connect(const Model &) {}
     WETGRAN_LANE void gather(ContactBlock &, int, const double *) const {}
-    void touching(ContactBlock &, double) const {}
+    template <bool UPDATE_HISTORY, bool LIMIT_FORCE>
+    void contacts(ContactBlock &, double) const {}
     WETGRAN_LANE bool bonded(const double *) const { return true; }
     WETGRAN_LANE void gatherGap(GapBlock &, int, const double *) const {}
     void gap(GapBlock &, double, double) const {}
@@ -54,30 +55,37 @@ public:
         b.bondForce[p] = history[bridgeOffset_ + 1];
     }
 
-    // After the normal lanes: the bridge's force on the pairs it can do (b.byLane[p] = 1), as
+    // The block's contacts in one loop, as linearContacts without cohesion: the normal lane, the
+    // bridge's force on the pairs the lanes can do (b.byLane[p] = 1) as
     // CohesionModel<COHESION_WILLETT_CAPILLARY>::surfacesIntersect, willettTouchingForce and
-    // addNormalForce compute it.
-    void touching(ContactBlock &b, double dt) const
+    // addNormalForce compute it, and the tangential lane, all in registers. A pair with
+    // b.byLane[p] = 0 goes through the lanes without the bridge; the caller redoes it from the
+    // history (normal lane, model, tangential lane: FusedLinearPair::contactWithModel). One loop
+    // instead of three (normal lanes stored, the bridges, tangential lanes): Willett 1.06x in the
+    // paper quarter (doc/performance.md, study 35).
+    template <bool UPDATE_HISTORY, bool LIMIT_FORCE>
+    void contacts(ContactBlock &b, double dt) const
     {
         const int n = b.n;
         const bool eventCorrection = eventCorrection_, tangentialReduce = tangentialReduce_;
 #pragma GCC ivdep
         for (int p = 0; p < n; ++p) {
-            const double gap = b.r[p] - b.radsum[p];
-            const double vn = b.vn[p];
-            // (& and |, not && and ||: a branch in the loop keeps it from being vectorized.)
+            LaneContact c = normalLane<LIMIT_FORCE, false>(b, p);
+            const double gap = c.r - b.radsum[p];
+            const double vn = c.vn;
             const bool noEvent = !eventCorrection | (gap * gap > 4.0 * vn * vn * dt * dt);
             const bool lane = (b.bond[p] != 0.0) & noEvent;
             const double fn = -b.bondForce[p];
-            const double fx = fn * b.en0[p], fy = fn * b.en1[p], fz = fn * b.en2[p];
-            b.fi0[p] = lane ? b.fi0[p] + fx : b.fi0[p];
-            b.fi1[p] = lane ? b.fi1[p] + fy : b.fi1[p];
-            b.fi2[p] = lane ? b.fi2[p] + fz : b.fi2[p];
-            b.fj0[p] = lane ? b.fj0[p] - fx : b.fj0[p];
-            b.fj1[p] = lane ? b.fj1[p] - fy : b.fj1[p];
-            b.fj2[p] = lane ? b.fj2[p] - fz : b.fj2[p];
-            b.Fn[p] = lane & tangentialReduce ? b.Fn[p] + fn : b.Fn[p];
+            const double fx = fn * c.en0, fy = fn * c.en1, fz = fn * c.en2;
+            c.fi0 = lane ? c.fi0 + fx : c.fi0;
+            c.fi1 = lane ? c.fi1 + fy : c.fi1;
+            c.fi2 = lane ? c.fi2 + fz : c.fi2;
+            c.fj0 = lane ? c.fj0 - fx : c.fj0;
+            c.fj1 = lane ? c.fj1 - fy : c.fj1;
+            c.fj2 = lane ? c.fj2 - fz : c.fj2;
+            c.Fn = lane & tangentialReduce ? c.Fn + fn : c.Fn;
             b.byLane[p] = lane;
+            tangentialLane<UPDATE_HISTORY>(b, p, c, dt);
         }
     }
 

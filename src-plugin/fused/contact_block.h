@@ -8,7 +8,8 @@
 // added to the grains afterwards in that order, so the sums over each grain are the same too.
 //
 // A contact is two lanes: the surface and normal models (normalLane), then the tangential model
-// (tangentialLane). Without cohesion both run in one loop over the block; with cohesion the
+// (tangentialLane). Without cohesion both run in one loop over the block, and so do they with a
+// cohesion model that has lanes of its own between them (cohesion_lanes.h). Otherwise the
 // cohesion model runs pair by pair between two loops (it adds to the forces, and may add to the
 // normal force that Coulomb's limit uses: tangential_reduce), so that only the cohesion is scalar.
 //
@@ -107,6 +108,7 @@ struct ContactBlock : PairGeometry<128> {
 struct LaneContact {
     double en0, en1, en2, vtr1, vtr2, vtr3, cri, crj, Fn;
     double fi0, fi1, fi2, fj0, fj1, fj2, ti0, ti1, ti2, tj0, tj1, tj2;
+    double r, vn;  // for a cohesion model's touching lane (cohesion_lanes.h)
 };
 
 // Surface model default and normal model hooke/stiffness for pair p: the relative velocities at
@@ -139,6 +141,8 @@ WETGRAN_LANE LaneContact normalLane(ContactBlock &b, int p)
     c.en2 = en2;
     c.cri = cri;
     c.crj = crj;
+    c.r = r;
+    c.vn = vn;
 
     const double FnRaw = -b.gamman[p] * vn + b.kn[p] * deltan;
     c.Fn = (LIMIT_FORCE && FnRaw < 0.0) ? 0.0 : FnRaw;
@@ -168,7 +172,7 @@ WETGRAN_LANE LaneContact storedContact(const ContactBlock &b, int p)
 {
     const LaneContact c = {b.en0[p], b.en1[p], b.en2[p], b.vtr1[p], b.vtr2[p], b.vtr3[p], b.cri[p], b.crj[p], b.Fn[p],
                            b.fi0[p], b.fi1[p], b.fi2[p], b.fj0[p], b.fj1[p], b.fj2[p],
-                           b.ti0[p], b.ti1[p], b.ti2[p], b.tj0[p], b.tj1[p], b.tj2[p]};
+                           b.ti0[p], b.ti1[p], b.ti2[p], b.tj0[p], b.tj1[p], b.tj2[p], b.r[p], b.vn[p]};
     return c;
 }
 

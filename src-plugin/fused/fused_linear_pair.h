@@ -233,9 +233,10 @@ private:
     }
 
     // The touching pairs of a pass go through a ContactBlock (contact_block.h): their surface,
-    // normal and tangential models computed for the block at once (with a cohesion model pair by
-    // pair between the normal and the tangential lanes), then added to the grains, with the gap
-    // pairs' cohesion forces, in the list's order.
+    // normal and tangential models computed for the block at once (with a cohesion model's lanes
+    // in the same loop, the pairs they cannot do redone with the model; or, without lanes, the
+    // model pair by pair between the normal and the tangential lanes), then added to the grains,
+    // with the gap pairs' cohesion forces, in the list's order.
     void flushBlock(LAMMPS_NS::PairGran *pg, SurfacesIntersectData &sidata, int nlocal, int newtonPair, double dt,
                     bool updateHistory, bool limitForce)
     {
@@ -248,15 +249,25 @@ private:
                 if (limitForce) linearContacts<false, true>(block, dt);
                 else linearContacts<false, false>(block, dt);
             }
+        } else if (Lanes::ENABLED) {
+            if (updateHistory) {
+                if (limitForce) lanes_.template contacts<true, true>(block, dt);
+                else lanes_.template contacts<true, false>(block, dt);
+            } else {
+                if (limitForce) lanes_.template contacts<false, true>(block, dt);
+                else lanes_.template contacts<false, false>(block, dt);
+            }
+            // (A pair the lanes did has its cohesion flag from gatherContact.)
+            for (int p = 0; p < block.n; ++p)
+                if (!block.byLane[p]) contactWithModel(sidata, p, dt, updateHistory, limitForce);
         } else {
             if (limitForce) normalContacts<true>(block);
             else normalContacts<false>(block);
-            lanes_.touching(block, dt);
-            // (A pair the lanes did has its cohesion flag from gatherContact.)
-            for (int p = 0; p < block.n; ++p)
-                if (!Lanes::ENABLED || !block.byLane[p]) cohesionOfPair(sidata, p);
+            for (int p = 0; p < block.n; ++p) cohesionOfPair(sidata, p);
             if (updateHistory) tangentialContacts<true>(block, dt);
             else tangentialContacts<false>(block, dt);
+        }
+        if (HAS_COHESION) {
             GapBlock &gap = gap_;
             lanes_.gap(gap, dt, neighbor->contactDistanceFactor - 1.0);
             for (int q = 0; q < gap.n; ++q)  // (and on the gap, from gatherGapPair)
@@ -348,6 +359,22 @@ private:
         Access::cohesion(generic_).surfacesIntersect(sidata, iForces, jForces);
         b.setForces(p, iForces, jForces);
         b.Fn[p] = sidata.Fn;  // a cohesion model may add to it (tangential_reduce)
+    }
+
+    // Touching pair p of the block that the lanes could not do: its normal lane, the cohesion
+    // model and its tangential lane, from the spring's elongation in the history (the lanes
+    // overwrote the block's copy), as the three loops of a model without lanes do it.
+    void contactWithModel(SurfacesIntersectData &sidata, int p, double dt, bool updateHistory, bool limitForce)
+    {
+        ContactBlock &b = block_;
+        b.sh0[p] = b.shear[p][0];
+        b.sh1[p] = b.shear[p][1];
+        b.sh2[p] = b.shear[p][2];
+        if (limitForce) normalLane<true, true>(b, p);
+        else normalLane<false, true>(b, p);
+        cohesionOfPair(sidata, p);
+        if (updateHistory) tangentialLane<true>(b, p, storedContact(b, p), dt);
+        else tangentialLane<false>(b, p, storedContact(b, p), dt);
     }
 
     // The cohesion model's surfacesClose for the gap's pair q, handed the record LIGGGHTS' loop

@@ -222,7 +222,11 @@ struct WillettSettings {
     bool tangentialReduce() const { return reduce; }
 };
 
-TEST(WillettLanes, BridgedPairsPullWithFmaxAndTheRestGoToTheModel)
+// The contacts' one loop with the bridges (WillettLanes::contacts) gives, bit for bit, what the
+// three passes give with the bridge's -f_max added by hand between them on the pairs the lanes
+// can do; the rest (no bridge yet, a contact that may have begun in this step) get the dry
+// contact and byLane 0, for the model to redo.
+TEST(WillettLanes, BridgedPairsPullWithFmaxInTheContactLoopAndTheRestGoToTheModel)
 {
     // History of each pair: [unused, bridge flag, f_max]; offset 1.
     const std::vector<Pair> pairs = contacts(48, 15485867u);
@@ -240,21 +244,37 @@ TEST(WillettLanes, BridgedPairsPullWithFmaxAndTheRestGoToTheModel)
     // One contact that may have begun in this step: overlap below 2 |v_n| dt.
     b.rsq[3] = std::pow(b.radsum[3] - 1e-9, 2);
     b.vr1[3] = 1.0 * b.d0[3] / std::sqrt(b.rsq[3]) * 10.0;
-    Wetgran::normalContacts<false>(b);
-    static ContactBlock before;
-    before = b;
-    lanes.touching(b, kDt);
+    static ContactBlock passes;
+    passes = b;
+    lanes.contacts<true, false>(b, kDt);
+
+    Wetgran::normalContacts<false>(passes);
+    std::vector<bool> expectLane(b.n);
     int byLane = 0;
     for (int p = 0; p < b.n; ++p) {
-        const double gap = b.r[p] - b.radsum[p];
-        const bool event = !(gap * gap > 4.0 * b.vn[p] * b.vn[p] * kDt * kDt);
-        const bool expectLane = p % 5 != 0 && !event;
-        EXPECT_EQ(b.byLane[p] != 0, expectLane) << "pair " << p;
-        const double fn = expectLane ? -history[3 * p + 2] : 0.0;
-        EXPECT_EQ(b.fi0[p], expectLane ? before.fi0[p] + fn * b.en0[p] : before.fi0[p]);
-        EXPECT_EQ(b.fj2[p], expectLane ? before.fj2[p] - fn * b.en2[p] : before.fj2[p]);
-        EXPECT_EQ(b.Fn[p], expectLane ? before.Fn[p] + fn : before.Fn[p]);  // tangential_reduce on
-        byLane += expectLane;
+        const double gap = passes.r[p] - passes.radsum[p];
+        const bool event = !(gap * gap > 4.0 * passes.vn[p] * passes.vn[p] * kDt * kDt);
+        expectLane[p] = p % 5 != 0 && !event;
+        if (!expectLane[p]) continue;
+        const double fn = -history[3 * p + 2];
+        const double fx = fn * passes.en0[p], fy = fn * passes.en1[p], fz = fn * passes.en2[p];
+        passes.fi0[p] += fx; passes.fi1[p] += fy; passes.fi2[p] += fz;
+        passes.fj0[p] -= fx; passes.fj1[p] -= fy; passes.fj2[p] -= fz;
+        passes.Fn[p] += fn;  // tangential_reduce on
+        ++byLane;
+    }
+    Wetgran::tangentialContacts<true>(passes, kDt);
+    for (int p = 0; p < b.n; ++p) {
+        EXPECT_EQ(b.byLane[p] != 0, expectLane[p]) << "pair " << p;
+        EXPECT_EQ(b.fi0[p], passes.fi0[p]) << "pair " << p;
+        EXPECT_EQ(b.fi1[p], passes.fi1[p]) << "pair " << p;
+        EXPECT_EQ(b.fi2[p], passes.fi2[p]) << "pair " << p;
+        EXPECT_EQ(b.fj0[p], passes.fj0[p]) << "pair " << p;
+        EXPECT_EQ(b.fj2[p], passes.fj2[p]) << "pair " << p;
+        EXPECT_EQ(b.ti1[p], passes.ti1[p]) << "pair " << p;
+        EXPECT_EQ(b.tj2[p], passes.tj2[p]) << "pair " << p;
+        EXPECT_EQ(b.sh0[p], passes.sh0[p]) << "pair " << p;
+        EXPECT_EQ(b.sh2[p], passes.sh2[p]) << "pair " << p;
     }
     EXPECT_FALSE(b.byLane[3]);  // the event goes to the model
     EXPECT_GT(byLane, b.n / 2);

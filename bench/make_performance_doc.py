@@ -185,6 +185,18 @@ STUDIES = [
      "build_cost_ranks_session.csv", ["model", "nprocs", "round", "build", "seconds", "grain_steps_per_s"], None),
     ("profile_paper_session", "34d. Where Willett's extra time goes in the paper quarter (2 ranks, perf samples "
      "grouped)", "profile_paper_session.csv", None, None),
+    ("build_cost_one_loop_paper", "35. Willett's touching pairs in one loop: normal lane, bridge, tangential lane "
+     "(paper quarter in steady shear, 2 ranks)", "build_cost_one_loop_paper_ratios.csv", None, None),
+    ("build_cost_one_loop_demo", "35b. The same on the demo quarter (1 rank pinned to one core, 8 rounds)",
+     "build_cost_one_loop_demo_ratios.csv", None, None),
+    ("profile_phases_paper", "35c. The pair loop phase by phase (paper quarter, 2 ranks, perf samples)",
+     "profile_phases_paper.csv", None, None),
+    ("tried_session35", "35d. Tried and not kept (paper quarter in steady shear, 2 ranks)", "tried_session35.csv",
+     None, None),
+    ("history_size_dry", "35e. The contact history's size: dry with Willett's 7 doubles per pair against its 3 "
+     "(paper quarter, 2 ranks)", "history_size_dry.csv", None, None),
+    ("build_cost_inner_skin10_paper", "35f. Willett's inner list at 0.10 r_max against 0.15 (paper quarter in steady "
+     "shear, 2 ranks, 6 rounds)", "build_cost_inner_skin10_paper_ratios.csv", None, None),
 ]
 
 

@@ -17,6 +17,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 sys.path.insert(0, os.path.join(ROOT, "bench"))
 import balance_cost  # noqa: E402
 import fill_step  # noqa: E402
+import perf_phases  # noqa: E402
 import shear_speed  # noqa: E402
 import splitbottom_runs  # noqa: E402
 
@@ -449,3 +450,25 @@ def test_a_run_takes_the_deck_of_its_inputs_and_build_cost_checks_them(tmp_path,
         build_cost.main(["--a", str(exe), "--b", str(exe), "--packing", str(packing),
                          "--inputs-a", str(tmp_path)])
     assert "no in.splitbottom in {}".format(tmp_path) in capsys.readouterr().err
+
+
+def test_perf_phases_names_a_function_through_its_template_arguments():
+    name = ("Wetgran::FusedLinearPair<(anonymous namespace)::Access<(anonymous namespace)::Variant<42>, "
+            "Wetgran::LibraryAccess::WillettModelCohesion> >::gatherContact(Wetgran::PassGrain const&, int)")
+    assert perf_phases.short_name(name) == "gatherContact"
+    assert perf_phases.short_name("void Wetgran::WillettLanes::contacts<true, false>(Wetgran::ContactBlock&, "
+                                  "double) const") == "contacts"
+
+
+def test_perf_phases_gives_a_sample_to_its_innermost_named_function(tmp_path):
+    source = tmp_path / "fused_linear_pair.h"
+    source.write_text("a\nb\n    const int nPairs = sweep ? nKept : jnum;\nc\n")
+    perf_phases.SOURCE[0] = None
+    inlined = [("Wetgran::PairGeometry<128>::putPair(int)", str(source), 70),
+               ("Wetgran::FusedLinearPair<X>::gatherGapPair(int)", str(source), 600),
+               ("Wetgran::FusedLinearPair<X>::pairsOf(int)", str(source), 9)]
+    assert perf_phases.phase_of(inlined) == "gather a pair on the gap"
+    assert perf_phases.phase_of([("Wetgran::FusedLinearPair<X>::pairsOf(int)", str(source), 2)]) == "walk: sweep"
+    assert perf_phases.phase_of([("Wetgran::FusedLinearPair<X>::pairsOf(int)", str(source), 4)]) == \
+        "walk: the pairs loop"
+    assert perf_phases.phase_of([("std::sqrt(double)", "/usr/include/cmath", 1)]) == "other code of the loop"

@@ -73,6 +73,7 @@ public:
             LaneContact c = normalLane<LIMIT_FORCE, false>(b, p);
             const double gap = c.r - b.radsum[p];
             const double vn = c.vn;
+            // (& and |, not && and ||: a branch in the loop keeps it from being vectorized.)
             const bool noEvent = !eventCorrection | (gap * gap > 4.0 * vn * vn * dt * dt);
             const bool lane = (b.bond[p] != 0.0) & noEvent;
             const double fn = -b.bondForce[p];

@@ -133,8 +133,10 @@ def run_row(out, work, shear_speed_csv, nprocs, label, pauses=None):
 
 def figure(table, path):
     fig, ax = plt.subplots(figsize=(9, 2.2 + 1.1 * len(table)))
-    labels = ["{}\nt_c/{:.0f}, {:.0f} deg\n{:,} grains, {} loop".format(
-        os.path.basename(r["run"]).rsplit("_s", 1)[0], r["t_c_over_dt"], r["sector_deg"], int(r["grains"]),
+    # The case, and the series it belongs to (the first part of its run: its row in the notes).
+    labels = ["{} ({})\nt_c/{:.0f}, {:.0f} deg\n{:,} grains, {} loop".format(
+        os.path.basename(r["run"]).rsplit("_s", 1)[0], r["run"].split("/")[0], r["t_c_over_dt"], r["sector_deg"],
+        int(r["grains"]),
         r.get("pair_loop") if isinstance(r.get("pair_loop"), str) else "LIGGGHTS'") for _, r in table.iterrows()]
     y = np.arange(len(table))
     fill = table["fill_min"].fillna(0)
@@ -148,7 +150,7 @@ def figure(table, path):
                label="the same loop, this package's build")
     if "wall_min" in table:
         ax.scatter(table["wall_min"], y, marker="x", s=80, color="red", zorder=3,
-                   label="as measured, end to end (machine shared or not)")
+                   label="as measured (LIGGGHTS in bench/paper.py; no filling if it reused a packing)")
     for x, style in ((GOAL_MIN, ":"), (LIMIT_MIN, "--")):
         ax.axvline(x, color="red", linestyle=style)
     ax.text(GOAL_MIN, len(table) - 0.25, "aim 30 min ", color="red", va="bottom", ha="right")

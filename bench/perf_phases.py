@@ -38,16 +38,14 @@ PHASES = {
     "fusedPass": "walk: the grain loop",
     "pairsOf": None,  # split into the sweep and the pairs loop by source line
     "gatherContact": "gather a touching pair",
-    "fillContact": "gather a touching pair",
     "gatherGapPair": "gather a pair on the gap",
-    "fillGap": "gather a pair on the gap",
     "normalLane": "contact lanes (normal, bridge, tangential)",
     "tangentialLane": "contact lanes (normal, bridge, tangential)",
     "linearContacts": "contact lanes (normal, bridge, tangential)",
     "normalContacts": "contact lanes (normal, bridge, tangential)",
     "tangentialContacts": "contact lanes (normal, bridge, tangential)",
     "contacts": "contact lanes (normal, bridge, tangential)",
-    "touching": "contact lanes (normal, bridge, tangential)",
+    "touching": "contact lanes (normal, bridge, tangential)",  # the bridge's own lane before study 35
     "gap": "gap lanes (eq. 7)",
     "cohesionOfPair": "pairs handed to the model",
     "cohesionOfGapPair": "pairs handed to the model",
@@ -59,7 +57,6 @@ PHASES = {
     "addForces": "forces to the grains, in the list's order",
 }
 MODEL_SYMBOL = "LIGGGHTS::ContactModels::CohesionModel<"
-SOURCE = [None]  # the directory of the current run's fused_linear_pair.h, if not the debug path
 
 
 def short_name(function):
@@ -74,11 +71,11 @@ def short_name(function):
     return "".join(plain).split("(")[0].split("::")[-1].strip()
 
 
-def split_line(path, cache={}):
+def split_line(path, source=None, cache={}):
     """The line of `const int nPairs` in pairsOf's file (the walk's split), or None. With
-    SOURCE set, the file of that name in it (the build's own source, e.g. a git worktree)."""
-    if SOURCE[0]:
-        path = os.path.join(SOURCE[0], os.path.basename(path))
+    `source`, the file of that name in it (the build's own source, e.g. a git worktree)."""
+    if source:
+        path = os.path.join(source, os.path.basename(path))
     if path not in cache:
         cache[path] = None
         if os.path.exists(path):
@@ -89,14 +86,14 @@ def split_line(path, cache={}):
     return cache[path]
 
 
-def phase_of(frames):
-    """frames: (function, file, line) from the innermost out."""
+def phase_of(frames, source=None):
+    """frames: (function, file, line) from the innermost out; source: as split_line's."""
     for function, path, line in frames:
         name = short_name(function)
         if name not in PHASES:
             continue
         if name == "pairsOf":
-            split = split_line(path)
+            split = split_line(path, source)
             return "walk: sweep" if split and line < split else "walk: the pairs loop"
         return PHASES[name]
     return "other code of the loop"
@@ -130,7 +127,7 @@ def frames_of(binary, addresses):
     return chains
 
 
-def phases(data, binary, comm):
+def phases(data, binary, comm, source=None):
     samples = collections.Counter()
     for count, symbol in loop_symbols(data, comm):
         if MODEL_SYMBOL in symbol:
@@ -141,7 +138,7 @@ def phases(data, binary, comm):
         rows = [(float(m.group(1)), m.group(2)) for m in
                 (re.match(r"\s*([0-9.]+)\s*:\s*([0-9a-f]+):", line) for line in text.splitlines()) if m]
         for (percent, _), chain in zip(rows, frames_of(binary, [a for _, a in rows])):
-            samples[phase_of(chain)] += percent * count / 100.0
+            samples[phase_of(chain, source)] += percent * count / 100.0
     return samples
 
 
@@ -172,9 +169,8 @@ def table(args):
         sys.exit("give one --binary, --label (and --source, if any) per --data")
     columns = {}
     for data, binary, label, source in zip(args.data, args.binary, args.label, sources):
-        SOURCE[0] = None if source == "-" else source
         comm = os.path.basename(binary)[:15]  # the kernel's name of the process
-        counts = phases(data, binary, comm)
+        counts = phases(data, binary, comm, None if source == "-" else source)
         total = sum(counts.values())
         if total == 0:
             sys.exit("no samples of the fused loop in {} for process {}".format(data, comm))

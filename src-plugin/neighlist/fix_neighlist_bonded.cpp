@@ -114,6 +114,15 @@ const InnerList *FixNeighlistBonded::innerList(const NeighList *list) const
     return &inner_;
 }
 
+// The contact history beside the pair style's list (flags and values per listed pair).
+NeighList *FixNeighlistBonded::historyOf(NeighList *list)
+{
+    NeighList *history = list ? list->listgranhistory : 0;
+    if (!history)
+        error->all(FLERR, "fix neighlist/bonded: the pair style's neighbour list has no contact history");
+    return history;
+}
+
 // After each build (neighbor->ago == 0: the list is cut in place, and between builds LIGGGHTS
 // reuses it): keeps a pair if it lies within the dry list's r_i + r_j + skin or if any of its
 // history values is set (a bond, its cached constants, a tangential spring). Not the contact
@@ -128,9 +137,7 @@ void FixNeighlistBonded::trim()
 {
     if (neighbor->ago != 0) return;
     NeighList *list = force->pair->list;
-    NeighList *history = list ? list->listgranhistory : 0;
-    if (!history)
-        error->all(FLERR, "fix neighlist/bonded: the pair style's neighbour list has no contact history");
+    NeighList *history = historyOf(list);
 
     double **x = atom->x;
     const double *radius = atom->radius;
@@ -173,9 +180,7 @@ void FixNeighlistBonded::trim()
 void FixNeighlistBonded::makeInner()
 {
     NeighList *list = force->pair->list;
-    NeighList *history = list ? list->listgranhistory : 0;
-    if (!history)
-        error->one(FLERR, "fix neighlist/bonded: the pair style's neighbour list has no contact history");
+    NeighList *history = historyOf(list);
     double **x = atom->x;
     const double *radius = atom->radius;
     const double skin = innerSkin_, factor = neighbor->contactDistanceFactor;

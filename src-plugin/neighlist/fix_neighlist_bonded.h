@@ -56,6 +56,7 @@ public:
     const InnerList *innerList(const NeighList *list) const;
 
 private:
+    NeighList *historyOf(NeighList *list);
     void trim();
     void makeInner();
     bool movedHalfInnerSkin() const;

@@ -463,7 +463,6 @@ def test_perf_phases_names_a_function_through_its_template_arguments():
 def test_perf_phases_gives_a_sample_to_its_innermost_named_function(tmp_path):
     source = tmp_path / "fused_linear_pair.h"
     source.write_text("a\nb\n    const int nPairs = sweep ? nKept : jnum;\nc\n")
-    perf_phases.SOURCE[0] = None
     inlined = [("Wetgran::PairGeometry<128>::putPair(int)", str(source), 70),
                ("Wetgran::FusedLinearPair<X>::gatherGapPair(int)", str(source), 600),
                ("Wetgran::FusedLinearPair<X>::pairsOf(int)", str(source), 9)]

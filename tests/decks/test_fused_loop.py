@@ -67,7 +67,7 @@ def test_the_shear_is_the_same_to_the_last_bit(liggghts, fills, model, cohesion)
 
 @pytest.mark.parametrize("model", ["dry", "willett"])
 def test_two_ranks_in_a_sector_are_the_same_to_the_last_bit(liggghts, tmp_path, model):
-    """Dry runs its contacts in blocks (fused/contact_block.h), Willett pair by pair: both keep the bits."""
+    """Dry runs its contacts in blocks (fused/contact_block.h), Willett in them with its lanes: both keep the bits."""
     outs = {}
     model_vars = {"inner_skin_frac": 0} if model == "willett" else {}
     for loop in (1, 0):

@@ -52,15 +52,14 @@ def restart_step(path):
     return take("<q")[0]
 
 
-def resume(liggghts, restart, scene, steps, zbalance, work, model="dry", model_vars=None, nprocs=2):
+def resume(liggghts, restart, scene, steps, zbalance, work, model="dry", model_vars=None, nprocs=2, dt_out=0.01):
     """The shear stage resumed from `restart` for about `steps` steps (to the next whole output
-    interval of 0.01 s), with a last 0.01 s window of output after the timed part; at the step of
+    interval of dt_out, 0.01 s), with a last window of output after the timed part; at the step of
     the run that wrote it (its run_info.json, beside it). `model` and `model_vars` (the deck's
     variables of the case, e.g. Vb) must be those of that run."""
     dt_frac = paper.step_fraction_of(os.path.dirname(restart))
     dt = shear_speed.deck_dt(dt_frac=dt_frac)
     start = restart_step(restart)
-    dt_out = 0.01
     n_out = round(dt_out / dt)
     intervals = -(-(start + steps) // n_out)  # ceil
     variables = dict(scene=scene, model=model, resume=1, restart_file=restart, out=os.path.join(work, "out"),

@@ -197,6 +197,16 @@ STUDIES = [
      "(paper quarter, 2 ranks)", "history_size_dry.csv", None, None),
     ("build_cost_inner_skin10_paper", "35f. Willett's inner list at 0.10 r_max against 0.15 (paper quarter in steady "
      "shear, 2 ranks, 6 rounds)", "build_cost_inner_skin10_paper_ratios.csv", None, None),
+    ("cache_sim_paper", "36. Willett's pair loop against dry's in a cache and branch simulator (paper quarter, "
+     "2 ranks, cachegrind)", "cache_sim_paper.csv",
+     ["label", "part", "steps", "Ir_per_step", "D1mr_per_step", "DLmr_per_step", "D1mw_per_step", "Bcm_per_step",
+      "Ir_over_dry", "D1mr_over_dry", "DLmr_over_dry", "Bcm_over_dry"], None),
+    ("tried_session36", "36b. Tried and not kept (paper quarter in steady shear, 2 ranks)", "tried_session36.csv",
+     None, None),
+    ("shear_speed_s36", "36c. Study 8 again with this session's build: the demo quarter's shear stage against "
+     "LIGGGHTS' own dry loop", "shear_speed_s36_ratios.csv", None, "shear_speed_s36.png"),
+    ("ranks36", "36d. 1 -> 2 ranks with this session's build (paper quarter in steady shear)", "ranks36.csv",
+     ["model", "nprocs", "round", "build", "seconds", "grain_steps_per_s"], None),
 ]
 
 

@@ -16,7 +16,8 @@ of the deck's dry shear stage on one rank, grouped by what the time is spent on.
     /usr/bin/python3 bench/shear_speed.py --scene paper --rounds 1 --steps 2000
 
 Writes bench/results/shear_speed.csv (every run), shear_speed_ratios.csv, shear_speed.png and
-.meta.json (and shear_speed_profile.csv); for the paper scene shear_speed_paper*.
+.meta.json (and shear_speed_profile.csv); for the paper scene shear_speed_paper*; with --name NAME,
+NAME*.
 """
 import argparse
 import os
@@ -185,9 +186,11 @@ def main(argv=None):
                         "running deck, e.g. perf record -p PIDS) into OUT/<name>_profile.csv")
     p.add_argument("--profile-name", help="with --group-report: write OUT/NAME_profile.csv (default: the scene's)")
     p.add_argument("--from-csv", action="store_true", help="no runs: ratios and figure from OUT/shear_speed.csv")
+    p.add_argument("--name", help="the results' name: OUT/NAME.csv, NAME_ratios.csv, NAME.png (default "
+                                  "shear_speed, or shear_speed_<scene>)")
     args = p.parse_args(argv)
     started = time.time()
-    args.name = "shear_speed" if args.scene == "demo" else "shear_speed_" + args.scene
+    args.name = args.name or ("shear_speed" if args.scene == "demo" else "shear_speed_" + args.scene)
     if args.packing is None:
         args.packing = os.path.join(ROOT, "runs", "packings", "demo_sector90.data") if args.scene == "demo" else \
             os.path.join(ROOT, "runs", "paper", "paper", "packings_s15485863", "paper_sector90.data")

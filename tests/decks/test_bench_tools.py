@@ -1,5 +1,6 @@
 """The benchmarks' parsers, on inputs made here: a perf report grouped per rank
-(bench/shear_speed.py), the time step of a restart file's header (bench/balance_cost.py), the
+(bench/shear_speed.py), cachegrind's table of a run (bench/cache_sim.py), the time step of a
+restart file's header (bench/balance_cost.py), the
 facts of a packing (bench/fill_step.py); the core-speed kernels (bench/core_memory.py) on tiny sizes."""
 import json
 import os
@@ -16,10 +17,12 @@ import run_cases  # noqa: F401  (puts the repository on sys.path)
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.join(ROOT, "bench"))
 import balance_cost  # noqa: E402
+import cache_sim  # noqa: E402
 import fill_step  # noqa: E402
 import perf_phases  # noqa: E402
 import shear_speed  # noqa: E402
 import splitbottom_runs  # noqa: E402
+import tried_table  # noqa: E402
 
 REPORT = """# Samples: 1K of event 'cpu-clock'
 #
@@ -471,3 +474,50 @@ def test_perf_phases_gives_a_sample_to_its_innermost_named_function(tmp_path):
     assert perf_phases.phase_of([("Wetgran::FusedLinearPair<X>::pairsOf(int)", str(source), 4)]) == \
         "walk: the pairs loop"
     assert perf_phases.phase_of([("std::sqrt(double)", "/usr/include/cmath", 1)]) == "other code of the loop"
+
+
+# A cachegrind.out file as valgrind 3.19 writes it: per file (fl=) and function (fn=), per source
+# line its counts in the order of `events:` (a row may stop early: the rest are 0), then the summary.
+CACHEGRIND_OUT = """desc: LL cache: 1048576 B, 64 B, 8-way associative
+cmd: liggghts -in in.splitbottom
+events: Ir I1mr ILmr Dr D1mr DLmr Dw D1mw DLmw Bc Bcm Bi Bim
+fl=/w/src-plugin/fused/fused_linear_pair.h
+fn=Wetgran::FusedLinearPair<A>::fusedPass(LAMMPS_NS::PairGran*, int, int)
+586 10 0 0 4 2 1 0 0 0 0 0 0 0
+586 5 0 0 1 1 1
+600 7 0 0 2 0 0 1 1 0 3 1 0 0
+fl=/w/src-plugin/willett_bridge_force.h
+fn=LIGGGHTS::ContactModels::CohesionModel<42>::surfacesClose(SurfacesCloseData&, ForceData&, ForceData&)
+12 20 0 0 5 1 0 0 0 0 2 1 0 0
+fn=LIGGGHTS::ContactModels::CohesionModel<42>::connectToProperties(PropertyRegistry&)
+30 100 0 0 50 9 0 0 0 0 0 0 0 0
+fl=???
+fn=LAMMPS_NS::FixMove::initial_integrate(int)
+0 40 0 0 10 1 0 5 0 0 2 0 0 0
+summary: 182 1 1 6 72 13 3 6 1 0 7 2 0 0
+"""
+
+
+def test_cache_sim_sums_the_loop_and_its_lines_and_leaves_the_rest():
+    whole, loop, lines = cache_sim.read_cachegrind(CACHEGRIND_OUT)
+    assert whole["Ir"] == 182 and whole["DLmr"] == 13 and whole["Bcm"] == 7
+    # the fused loop's three rows and the model's per-pair call; not its set-up, not FixMove
+    assert loop["Ir"] == 10 + 5 + 7 + 20 and loop["D1mr"] == 2 + 1 + 0 + 1 and loop["DLmr"] == 1 + 1
+    assert loop["D1mw"] == 1 and loop["Bcm"] == 1 + 1
+    key = ("/w/src-plugin/fused/fused_linear_pair.h", 586)
+    assert set(lines) == {key, ("/w/src-plugin/fused/fused_linear_pair.h", 600)}  # only the loop's own files
+    assert lines[key]["Ir"] == 15 and lines[key]["D1mr"] == 3 and lines[key]["DLmr"] == 2 and lines[key]["Dw"] == 0
+    assert cache_sim.in_loop("/w/src-plugin/fused/contact_block.h", "anything")
+    assert not cache_sim.in_loop("???", "LIGGGHTS::ContactModels::CohesionModel<42>::registerSettings(Settings&)")
+
+
+def test_tried_table_takes_medians_fastest_runs_and_all_rounds_dumps(tmp_path):
+    pd.DataFrame(dict(round=[0, 1, 2], nprocs=2, dry_speed_up_b_over_a=[0.9, 1.0, 1.3],
+                      willett_speed_up_b_over_a=[0.8, 0.95, 0.9], same_last_dumps=[True, False, True])
+                 ).to_csv(tmp_path / "t_ratios.csv", index=False)
+    pd.DataFrame(dict(nprocs=2, model=["dry", "willett"], a=[10.0, 13.0], b=[9.0, 14.0],
+                      speed_up_b_over_a=[10 / 9, 13 / 14], runs=3)).to_csv(tmp_path / "t_fastest.csv", index=False)
+    row = tried_table.trial_row(str(tmp_path), "t", "a change")
+    assert row["rounds"] == 3 and row["dry_median"] == 1.0 and row["willett_median"] == 0.9
+    assert row["dry_fastest"] == pytest.approx(10 / 9) and row["willett_fastest"] == pytest.approx(13 / 14)
+    assert row["same_last_dumps"] is False  # one round's dumps differed

@@ -2,9 +2,9 @@
 """The pair loop's cache misses and branch mispredictions, simulated: valgrind's cachegrind
 around a resumed shear run, since this VM has no hardware counters (perf stat: not supported).
 
-`record` resumes the shear stage from a restart file for one short output window (default
-0.002 s, ~240 steps of the paper quarter: cachegrind runs ~50x slower) under cachegrind with
-branch simulation, one output file per rank. `table` sums the events of the fused pair loop
+`record` resumes the shear stage from a restart file to the next output time and one window
+more (--window, default 0.002 s: 388 steps of the paper quarter from step 60,000; cachegrind runs
+~50x slower) under cachegrind with branch simulation, one output file per rank. `table` sums the events of the fused pair loop
 (the code of src-plugin/fused/ and the cohesion models' calls it makes) over the ranks, per step
 of the run, for each recorded model, and the ratios to the first; with --lines N also the loop's
 N source lines with the most events of a kind (--sort, default DLmr: misses of the "LL" cache).
@@ -71,7 +71,7 @@ def read_cachegrind(text):
                     at = lines.setdefault((file, int(fields[0])), dict.fromkeys(EVENTS, 0))
                     for e in EVENTS:
                         at[e] += counts.get(e, 0)
-    whole = {e: whole.get(e, 0) for e in EVENTS}
+    whole = {e: (whole or {}).get(e, 0) for e in EVENTS}
     return whole, loop, lines
 
 

@@ -4,10 +4,11 @@ around a resumed shear run, since this VM has no hardware counters (perf stat: n
 
 `record` resumes the shear stage from a restart file to the next output time and one window
 more (--window, default 0.002 s: 388 steps of the paper quarter from step 60,000; cachegrind runs
-~50x slower) under cachegrind with branch simulation, one output file per rank. `table` sums the events of the fused pair loop
-(the code of src-plugin/fused/ and the cohesion models' calls it makes) over the ranks, per step
-of the run, for each recorded model, and the ratios to the first; with --lines N also the loop's
-N source lines with the most events of a kind (--sort, default DLmr: misses of the "LL" cache).
+~50x slower) under cachegrind with branch simulation, one output file per rank. `table` sums the
+events of the fused pair loop (the code of src-plugin/fused/ and the cohesion models' calls it
+makes) over the ranks, per step of the run, for each recorded model, and the ratios to the first;
+with --lines N also the loop's N source lines with the most events of a kind (--sort, default
+DLmr: misses of the "LL" cache).
 
 The caches are simulated: D1 as this machine's, "LL" by --ll (default 1 MiB, 8-way: a Zen core's
 L2, since cachegrind takes the VM's reported L3, 512 MiB, otherwise), no hardware prefetcher,

@@ -21,6 +21,8 @@ import benchmeta  # noqa: E402
 
 def trial_row(results, name, change):
     ratios = pd.read_csv(os.path.join(results, name + "_ratios.csv"))
+    if ratios["nprocs"].nunique() != 1:
+        sys.exit("{}: runs on {} numbers of ranks; a trial row is one".format(name, ratios["nprocs"].nunique()))
     fastest = pd.read_csv(os.path.join(results, name + "_fastest.csv")).set_index("model")["speed_up_b_over_a"]
     return dict(change=change, rounds=len(ratios),
                 dry_median=ratios["dry_speed_up_b_over_a"].median(),

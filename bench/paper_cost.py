@@ -8,7 +8,8 @@ steps), with its rate in grain-steps per second. A long run shares the machine w
 tests and benchmarks (and is stopped while some of them measure), so its parts' rates scatter;
 the shear stage's cost is given at the median part's rate and at the fastest part's (the
 nearest to an undisturbed run: the machine can slow a part down, hardly speed it up). A run that
-reused a packing made at another step is given the filling of a log made apart (--fill-log).
+reused a packing made at another step is given the filling of a log made apart (--fill-log); one
+that reused its seed's packing made by another run of the same directory, that run's filling.
 The floor: the same grain-steps at the rate of LIGGGHTS' own loop with the run's model on the
 same grains (study 8c, `bench/shear_speed.py --scene paper`: no walls, no glued layers, no seam,
 nothing but the pair style and the integration).
@@ -166,6 +167,20 @@ def figure(table, path):
     plt.close(fig)
 
 
+def share_fills(rows):
+    """A run that reused its seed's packing, made by another run in the same directory (bench/paper.py
+    fills a seed's packing once for all its cases), is given that run's filling."""
+    def series_and_seed(run):
+        head, _, name = run.rpartition("/")
+        return head, name.rpartition("_s")[2]
+
+    makers = {series_and_seed(r["run"]) + (round(r["dt_us"], 6),): r for r in rows if r["fill_from"] == "this run"}
+    for row in rows:
+        maker = makers.get(series_and_seed(row["run"]) + (round(row["dt_us"], 6),))
+        if not row["fill_from"] and maker is not None:
+            row.update(fill_min=maker["fill_min"], fill_steps=maker["fill_steps"], fill_from=maker["run"])
+
+
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--runs", nargs="+", required=True, help="run directories of bench/paper.py (--runs)")
@@ -191,6 +206,7 @@ def main(argv=None):
                 rows += [row] if row else []
     if not rows:
         raise SystemExit("paper_cost: no paper-scene run in {}".format(", ".join(args.runs)))
+    share_fills(rows)
     for log in args.fill_log:
         minutes, steps, dt = fill_of_log(log, pauses)
         for row in rows:

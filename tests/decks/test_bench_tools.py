@@ -521,3 +521,17 @@ def test_tried_table_takes_medians_fastest_runs_and_all_rounds_dumps(tmp_path):
     assert row["rounds"] == 3 and row["dry_median"] == 1.0 and row["willett_median"] == 0.9
     assert row["dry_fastest"] == pytest.approx(10 / 9) and row["willett_fastest"] == pytest.approx(13 / 14)
     assert row["same_last_dumps"] is False  # one round's dumps differed
+
+
+def test_paper_cost_gives_a_run_its_seeds_filling_from_the_run_that_made_it():
+    import paper_cost
+    made = dict(run="e2e/paper/dry_s179424673", dt_us=16.19, fill_from="this run", fill_min=2.8, fill_steps=37000)
+    reused = dict(run="e2e/paper/willett_42nl_s179424673", dt_us=16.19, fill_from="", fill_min=float("nan"),
+                  fill_steps=float("nan"))
+    other_seed = dict(run="e2e/paper/willett_42nl_s15485863", dt_us=16.19, fill_from="", fill_min=float("nan"),
+                      fill_steps=float("nan"))
+    other_series = dict(run="quarters/paper/willett_42nl_s179424673", dt_us=16.19, fill_from="",
+                        fill_min=float("nan"), fill_steps=float("nan"))
+    paper_cost.share_fills([made, reused, other_seed, other_series])
+    assert reused["fill_min"] == 2.8 and reused["fill_from"] == "e2e/paper/dry_s179424673"
+    assert other_seed["fill_from"] == "" and other_series["fill_from"] == ""

@@ -133,10 +133,11 @@ def run_row(out, work, shear_speed_csv, nprocs, label, pauses=None):
 
 
 def figure(table, path):
-    fig, ax = plt.subplots(figsize=(9, 2.2 + 1.1 * len(table)))
-    # The case, and the series it belongs to (the first part of its run: its row in the notes).
-    labels = ["{} ({})\nt_c/{:.0f}, {:.0f} deg\n{:,} grains, {} loop".format(
-        os.path.basename(r["run"]).rsplit("_s", 1)[0], r["run"].split("/")[0], r["t_c_over_dt"], r["sector_deg"],
+    height = 2.2 + 1.1 * len(table)
+    fig, ax = plt.subplots(figsize=(9, height))
+    # The case, the series it belongs to (the first part of its run: its row in the notes), its seed.
+    labels = ["{1} ({0}, seed {2})\nt_c/{3:.0f}, {4:.0f} deg\n{5:,} grains, {6} loop".format(
+        r["run"].split("/")[0], *os.path.basename(r["run"]).rsplit("_s", 1), r["t_c_over_dt"], r["sector_deg"],
         int(r["grains"]),
         r.get("pair_loop") if isinstance(r.get("pair_loop"), str) else "LIGGGHTS'") for _, r in table.iterrows()]
     y = np.arange(len(table))
@@ -160,9 +161,11 @@ def figure(table, path):
     ax.set_yticklabels(labels)
     ax.set_xlabel("minutes on 2 ranks (paper scene, {:g} s of shear)".format(table["shear_s"].max()))
     ax.set_title("The paper scene end to end, against LIGGGHTS' own pair loop")
-    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.18), ncol=2, fontsize=8)
     ax.set_ylim(-0.6, len(table) + 0.1)
-    fig.tight_layout()
+    # The legend below the axes, in a band of the figure of its own height (6 entries).
+    band = 1.5 / height
+    fig.legend(*ax.get_legend_handles_labels(), loc="lower center", ncol=1, fontsize=8, frameon=False)
+    fig.tight_layout(rect=(0, band, 1, 1))
     fig.savefig(path, dpi=120)
     plt.close(fig)
 

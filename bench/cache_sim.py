@@ -77,8 +77,7 @@ def read_cachegrind(text):
 
 
 def record(args):
-    import balance_cost
-    import paper
+    import perf_phases
     work = os.path.abspath(args.work)
     os.makedirs(work, exist_ok=True)
     for old in glob.glob(os.path.join(work, "cg.out.*")):
@@ -89,11 +88,9 @@ def record(args):
                 "--LL={},8,64 --cachegrind-out-file={}/cg.out.%p {} \"$@\"\n".format(
                     args.ll, work, os.path.abspath(args.liggghts)))
     os.chmod(wrapper, os.stat(wrapper).st_mode | stat.S_IXUSR)
-    variables = dict(paper.BY_NAME["willett_42nl"].variables) if args.model == "willett" else {}
-    variables.update(item.split("=", 1) for item in args.var)
     try:
-        row = balance_cost.resume(wrapper, os.path.abspath(args.restart), args.scene, 1, "yes", work, args.model,
-                                  variables, args.nprocs, dt_out=args.window)
+        row = perf_phases.resume_run(wrapper, args.model, os.path.abspath(args.restart), args.scene, 1, args.nprocs,
+                                     work, args.var, dt_out=args.window)
     except RuntimeError as failed:
         if "Illegal instruction" in str(failed) or "unhandled instruction" in str(failed):
             sys.exit("valgrind cannot run this executable's instructions (AVX-512?): build it without "

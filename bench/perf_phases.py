@@ -152,13 +152,18 @@ def record(args):
     subprocess.run(["perf", "record", "-F", "999", "-a", "-o", args.data, "--"] + resume, check=True)
 
 
-def resume(args):
+def resume_run(liggghts, model, restart, scene, steps, nprocs, work, deck_vars=(), dt_out=0.01):
+    """The shear stage of `model`'s run resumed from `restart` (balance_cost.resume), with the
+    case's variables (Willett 42 nl's V_b) and deck_vars ("NAME=VALUE" items)."""
     import balance_cost
     import paper
-    variables = dict(paper.BY_NAME["willett_42nl"].variables) if args.model == "willett" else {}
-    variables.update(item.split("=", 1) for item in args.var)
-    row = balance_cost.resume(args.liggghts, args.restart, args.scene, args.steps, "yes", args.work, args.model,
-                              variables, args.nprocs)
+    variables = dict(paper.BY_NAME["willett_42nl"].variables) if model == "willett" else {}
+    variables.update(item.split("=", 1) for item in deck_vars)
+    return balance_cost.resume(liggghts, restart, scene, steps, "yes", work, model, variables, nprocs, dt_out=dt_out)
+
+
+def resume(args):
+    row = resume_run(args.liggghts, args.model, args.restart, args.scene, args.steps, args.nprocs, args.work, args.var)
     print("{model} on {nprocs} rank(s): {seconds:.2f} s for {steps} steps".format(**row), flush=True)
 
 

@@ -3,7 +3,9 @@
 (`-var fused_loop 0`) in the shear stage: dry and Willett 42 nl (cut list) with each loop, on the
 same grains, on each number of ranks, in interleaved rounds (bench/neighlist_cost.py's runner).
 Per round and number of ranks: the fused loop's speed-up for each model, Willett's cost over dry
-with each loop, and whether each pair's last particle dumps are the same to the byte (they must be).
+with each loop, and whether each pair's last particle dumps are the same to the byte (they must be:
+Willett's fused runs add the forces in the list's order, `-var fused_list_order 1`, as LIGGGHTS'
+loop does; the deck's default groups them, which is faster, bench/build_cost.py study 37b).
 
     /usr/bin/python3 bench/fused_loop_cost.py --scene demo --packing P --steps 6000
     /usr/bin/python3 bench/fused_loop_cost.py --scene paper --dry R --willett R --var sector 45
@@ -24,7 +26,7 @@ import benchmeta  # noqa: E402
 import neighlist_cost  # noqa: E402
 
 VARIANTS = [("dry_fused", "dry", {}), ("dry_generic", "dry", {"fused_loop": 0}),
-            ("willett_fused", "willett", {"neighlist_bonded": 1}),
+            ("willett_fused", "willett", {"neighlist_bonded": 1, "fused_list_order": 1}),
             ("willett_generic", "willett", {"neighlist_bonded": 1, "fused_loop": 0})]
 SAME = [("dry_generic", "dry_fused"), ("willett_generic", "willett_fused")]
 

@@ -207,6 +207,14 @@ STUDIES = [
      "LIGGGHTS' own dry loop", "shear_speed_s36_ratios.csv", None, "shear_speed_s36.png"),
     ("ranks36", "36d. 1 -> 2 ranks with this session's build (paper quarter in steady shear)", "ranks36.csv",
      ["model", "nprocs", "round", "build", "seconds", "grain_steps_per_s"], None),
+    ("shear_speed_paper_s37", "37. Study 8c again: the paper quarter's shear stage from rest against LIGGGHTS' own "
+     "dry loop", "shear_speed_paper_s37_ratios.csv", None, "shear_speed_paper_s37.png"),
+    ("build_cost_grouped_forces", "37b. A cohesive block's forces grouped (gap pairs, then contacts) instead of in "
+     "the list's order (paper quarter in steady shear, 2 ranks)", "build_cost_grouped_forces_ratios.csv", None, None),
+    ("same_physics_willett_grouped_forces", "37c. The grouped forces' physics: the demo series, Willett 42 nl, "
+     "3 seeds", "same_physics_willett_grouped_forces.csv", None, None),
+    ("tried_session37", "37d. Tried and not kept (paper quarter in steady shear, 2 ranks)", "tried_session37.csv",
+     None, None),
 ]
 
 

@@ -9,7 +9,9 @@
 // of LIGGGHTS' own ContactModel, which it wraps), and does the same floating-point operations in
 // the same order, so that trajectories are the same to the last bit (tests/decks/test_fused_loop.py);
 // it only skips the bookkeeping. Cohesion models (ours) are called through the data LIGGGHTS would
-// hand them.
+// hand them. With cohesion, each pair's force is LIGGGHTS' to the bit but, unless
+// `fused_list_order on`, a block's bridges on the gap are added to the grains before its contacts
+// (flushBlock), so each grain's sum is rounded in another order.
 //
 // Everything it does not do itself runs LIGGGHTS' own loop, in the same step: the energy and
 // heat-tracking settings, multicontact, rigid bodies, inserted streams, contact-force storage,
@@ -110,26 +112,26 @@ public:
 
     FusedLinearPair(LAMMPS_NS::LAMMPS *lmp, LAMMPS_NS::PairGran *parent, int64_t hash)
         : LAMMPS_NS::Pointers(lmp), generic_(lmp, parent, hash), forceRows_(NULL), torqueRows_(NULL), fused_(true),
-          announced_(false), bondedList_(NULL), setup_(), maxType_(0)
+          listOrder_(false), announced_(false), bondedList_(NULL), setup_(), maxType_(0)
     {
         block_.n = 0;
         gap_.n = 0;
         order_.n = 0;
     }
 
-    // LIGGGHTS' own settings parse, with one keyword more: fused_loop on/off.
+    // LIGGGHTS' own settings parse, with two keywords more: fused_loop on/off and
+    // fused_list_order on/off.
     void settings(int nargs, char **args, LIGGGHTS::IContactHistorySetup *hsetup)
     {
-        for (int k = 0; k + 1 < nargs; ++k)
-            if (std::string(args[k]) == "fused_loop" && std::string(args[k + 1]) != "on"
-                && std::string(args[k + 1]) != "off") {
-                const std::string message = std::string("pair_style gran: fused_loop must be on or off (got '")
-                    + args[k + 1] + "')";
-                error->all(FLERR, message.c_str());
-            }
+        for (int k = 0; k + 1 < nargs; ++k) {
+            const std::string key = args[k], value = args[k + 1];
+            if ((key == "fused_loop" || key == "fused_list_order") && value != "on" && value != "off")
+                error->all(FLERR, ("pair_style gran: " + key + " must be on or off (got '" + value + "')").c_str());
+        }
         ::Settings parsed(lmp);
         Access::model(generic_).registerSettings(parsed);
         parsed.registerOnOff("fused_loop", fused_, true);
+        parsed.registerOnOff("fused_list_order", listOrder_, false);
         const bool ok = parsed.parseArguments(nargs, args);
         Access::model(generic_).postSettings(hsetup);
         if (!ok) error->all(FLERR, parsed.error_message.c_str());
@@ -208,6 +210,14 @@ private:
     }
 
     void fusedPass(LAMMPS_NS::PairGran *pg, int eflag, int vflag);
+    void applyGapPair(LAMMPS_NS::PairGran *pg, int q, int nlocal, int newtonPair, ForceData &iForces,
+                      ForceData &jForces)
+    {
+        if (!gap_.hasForce[q]) return;
+        gap_.forcesOf(q, iForces, jForces);
+        const double delta[3] = {gap_.d0[q], gap_.d1[q], gap_.d2[q]};
+        applyPair(pg, gap_.i[q], gap_.j[q], nlocal, newtonPair, delta, iForces, jForces);
+    }
     void pairsOf(const PassGrain &grain, LAMMPS_NS::PairGran *pg, SurfacesIntersectData &sidata);
     void gatherContact(const PassGrain &grain, int jj, int j, const double *delta, double rsq, double radj,
                        double radsum);
@@ -217,7 +227,8 @@ private:
     // allocated the pass's registers otherwise and Willett ran 0.95-0.97x, demo quarter, 8 rounds.)
     void flushFull(LAMMPS_NS::PairGran *pg, SurfacesIntersectData &sidata)
     {
-        flushBlock(pg, sidata, pass_.nlocal, pass_.newtonPair, pass_.dt, pass_.updateHistory, pass_.limitForce);
+        flushBlock(pg, sidata, pass_.nlocal, pass_.newtonPair, pass_.dt, pass_.updateHistory, pass_.limitForce,
+                   listOrder_);
     }
 
     // A per-grain vector array (x, v, f, ...) as one block, row j at 3 j (see fusedPass); an
@@ -236,9 +247,10 @@ private:
     // normal and tangential models computed for the block at once (with a cohesion model's lanes
     // in the same loop, the pairs they cannot do redone with the model; or, without lanes, the
     // model pair by pair between the normal and the tangential lanes), then added to the grains,
-    // with the gap pairs' cohesion forces, in the list's order.
+    // with the gap pairs' cohesion forces: in the list's order (listOrder, and always without
+    // cohesion), or first the gap's pairs and then the block's contacts.
     void flushBlock(LAMMPS_NS::PairGran *pg, SurfacesIntersectData &sidata, int nlocal, int newtonPair, double dt,
-                    bool updateHistory, bool limitForce)
+                    bool updateHistory, bool limitForce, bool listOrder)
     {
         ContactBlock &block = block_;
         if (!HAS_COHESION) {
@@ -274,16 +286,19 @@ private:
                 if (!Lanes::ENABLED || !gap.byLane[q]) cohesionOfGapPair(sidata, q);
         }
         ForceData iForces, jForces;
-        // (Without cohesion there are no gap forces, and the order is the block's.)
-        const int entries = HAS_COHESION ? order_.n : block.n;
+        // The forces to the grains. In the list's order, each grain's sum is LIGGGHTS' loop's to
+        // the last bit; grouped (the gap's pairs, then the contacts, each in the list's order),
+        // every pair's force is the same and a grain's sum is of the same terms in another order,
+        // without the branch per pair between the two blocks: Willett 1.05x (doc/performance.md,
+        // study 37b). (Without cohesion there are no gap forces, and the order is the block's.)
+        const bool inListOrder = HAS_COHESION && listOrder;
+        if (HAS_COHESION && !inListOrder)
+            for (int q = 0; q < gap_.n; ++q) applyGapPair(pg, q, nlocal, newtonPair, iForces, jForces);
+        const int entries = inListOrder ? order_.n : block.n;
         for (int m = 0; m < entries; ++m) {
-            const int p = HAS_COHESION ? order_.entry[m] : m;
+            const int p = inListOrder ? order_.entry[m] : m;
             if (p < 0) {
-                const int q = ~p;
-                if (!gap_.hasForce[q]) continue;
-                gap_.forcesOf(q, iForces, jForces);
-                const double delta[3] = {gap_.d0[q], gap_.d1[q], gap_.d2[q]};
-                applyPair(pg, gap_.i[q], gap_.j[q], nlocal, newtonPair, delta, iForces, jForces);
+                applyGapPair(pg, ~p, nlocal, newtonPair, iForces, jForces);
                 continue;
             }
             double *const shear = block.shear[p];
@@ -401,6 +416,7 @@ private:
     PassData pass_;
     double *forceRows_, *torqueRows_;  // atom->f, atom->torque as one block each (flatRows)
     bool fused_;
+    bool listOrder_;  // fused_list_order: the forces added in the list's order (LIGGGHTS' bits)
     bool announced_;
     LAMMPS_NS::FixNeighlistBonded *bondedList_;  // NULL: none in the deck
     LinearContactSetup setup_;

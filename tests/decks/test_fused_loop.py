@@ -5,7 +5,12 @@ for byte) for the filling, for dry, linear/irreversible and willett/capillary sh
 ranks in a periodic sector. A change of one part in 1e6 of the friction coefficient gives other
 bytes, so the comparison can fail. (Willett's deck runs the fused loop over fix neighlist/bonded's
 inner list: compared here without it, -var inner_skin_frac 0, and in
-test_the_inner_list_keeps_the_dumps_to_the_last_bit with it.)"""
+test_the_inner_list_keeps_the_dumps_to_the_last_bit with it.)
+
+With a cohesion model the loop adds a block's bridges on the gap to the grains before its
+contacts unless `fused_list_order on` (-var fused_list_order 1), which adds them in the list's
+order as LIGGGHTS does: the comparisons with LIGGGHTS' loop take that setting, and
+test_grouped_forces_differ_from_the_list_order_by_rounding_only checks the default against it."""
 import filecmp
 import os
 import re
@@ -58,7 +63,8 @@ def test_the_shear_is_the_same_to_the_last_bit(liggghts, fills, model, cohesion)
     for loop in (1, 0):
         outs[loop] = str(work / "{}_{}".format(model, loop))
         output = run_splitbottom(liggghts, work, scene="tiny", model=model, fill=0, out=outs[loop],
-                                 packing_dir=work / "packings1", restart_every=600, fused_loop=loop, **model_vars)
+                                 packing_dir=work / "packings1", restart_every=600, fused_loop=loop,
+                                 fused_list_order=1, **model_vars)
         assert ANNOUNCE.search(output).group(1) == cohesion
     names = restart_files(outs[1])
     assert len(names) == 2
@@ -74,7 +80,7 @@ def test_two_ranks_in_a_sector_are_the_same_to_the_last_bit(liggghts, tmp_path, 
         outs[loop] = str(tmp_path / "{}_{}".format(model, loop))
         run_splitbottom(liggghts, tmp_path, nprocs=2, scene="tiny", model=model, sector=90, out=outs[loop],
                         packing_dir=tmp_path / "packings{}".format(loop), restart_every=600, fused_loop=loop,
-                        **model_vars)
+                        fused_list_order=1, **model_vars)
     same_files(str(tmp_path / "packings1"), str(tmp_path / "packings0"), ["tiny_sector90.data"])
     same_files(outs[1], outs[0], restart_files(outs[1]))
 
@@ -86,21 +92,52 @@ def dumps(out):
 @pytest.mark.parametrize("nprocs", [1, 2])
 def test_the_inner_list_keeps_the_dumps_to_the_last_bit(liggghts, fills, nprocs):
     """Willett's deck as it is (the fused loop over fix neighlist/bonded's inner list) against the
-    fused loop and LIGGGHTS' loop over the whole cut list, in a 90 degree sector: every particle,
-    contact and wall-contact dump the same to the byte. (Restart files may differ: a pair without
-    history on the gap outside the inner list keeps its contact flag, so LIGGGHTS may store one
-    zero history more or less; doc/fix_neighlist_bonded.md.)"""
+    fused loop over the whole cut list, and the same in the list's order against LIGGGHTS' loop,
+    in a 90 degree sector: every particle, contact and wall-contact dump the same to the byte.
+    (Restart files may differ: a pair without history on the gap outside the inner list keeps
+    its contact flag, so LIGGGHTS may store one zero history more or less;
+    doc/fix_neighlist_bonded.md.)"""
     work, _ = fills
     outs = {}
-    for name, extra in (("inner", {}), ("whole", {"inner_skin_frac": 0}), ("liggghts", {"inner_skin_frac": 0,
-                                                                                        "fused_loop": 0})):
+    for name, extra in (("inner", {}), ("whole", {"inner_skin_frac": 0}), ("inner_listed", {"fused_list_order": 1}),
+                        ("liggghts", {"inner_skin_frac": 0, "fused_loop": 0})):
         outs[name] = str(work / "inner{}_{}".format(nprocs, name))
         run_splitbottom(liggghts, work, nprocs=nprocs, scene="tiny", model="willett", sector=90, out=outs[name],
                         packing_dir=work / "packings_sector", **extra)
     names = dumps(outs["inner"])
     assert len([n for n in names if n.startswith("contacts.")]) >= 2
     same_files(outs["inner"], outs["whole"], names)
-    same_files(outs["inner"], outs["liggghts"], names)
+    same_files(outs["inner_listed"], outs["liggghts"], names)
+
+
+def last_particles(out):
+    """The last particle dump of a run as an id-sorted frame."""
+    import postproc.read
+    name = sorted((n for n in dumps(out) if n.startswith("particles.")), key=lambda n: int(n.split(".")[1]))[-1]
+    frame = postproc.read.read_dump(os.path.join(out, name))
+    return name, frame.sort_values("id").reset_index(drop=True)
+
+
+def test_grouped_forces_differ_from_the_list_order_by_rounding_only(liggghts, fills):
+    """Willett's default (a block's bridges on the gap added before its contacts) against the list's
+    order (LIGGGHTS' bits, the tests above): other bytes in the restart files, as the grains' sums
+    are rounded in another order, but the same grains to the particle dumps' printed digits
+    (1e-6 m here) after 1,236 steps of shear (a bridge force left out or added twice would move
+    grains by millimetres over that time)."""
+    work, _ = fills
+    outs = {}
+    for order in (0, 1):
+        outs[order] = str(work / "order_{}".format(order))
+        run_splitbottom(liggghts, work, scene="tiny", model="willett", fill=0, out=outs[order],
+                        packing_dir=work / "packings1", restart_every=600, fused_list_order=order)
+    names = restart_files(outs[0])
+    assert names == restart_files(outs[1]) and len(names) == 2
+    assert not all(filecmp.cmp(os.path.join(outs[0], n), os.path.join(outs[1], n), shallow=False) for n in names)
+    (name0, grouped), (name1, listed) = last_particles(outs[0]), last_particles(outs[1])
+    assert name0 == name1 == "particles.1236.dump"
+    assert list(grouped["id"]) == list(listed["id"])
+    for axis in ("x", "y", "z"):
+        assert (grouped[axis] - listed[axis]).abs().max() < 1e-6
 
 
 def test_a_different_trajectory_gives_other_bytes(liggghts, fills):
@@ -125,6 +162,12 @@ def test_a_bad_fused_loop_value_is_refused(liggghts, tmp_path):
     assert "fused_loop must be on or off (got 'maybe')" in proc.stdout
     output = run_splitbottom(liggghts, tmp_path, check=False, scene="tiny", fused_loop=2)
     assert "bad_input: fused_loop must be 0 or 1" in output
+    deck.write_text(deck.read_text().replace("fused_loop maybe", "fused_list_order yes"))
+    proc = run_cases.run_deck(liggghts, str(deck), {}, str(tmp_path), check=False)
+    assert proc.returncode != 0
+    assert "fused_list_order must be on or off (got 'yes')" in proc.stdout
+    output = run_splitbottom(liggghts, tmp_path, check=False, scene="tiny", fused_list_order=2)
+    assert "bad_input: fused_list_order must be 0 or 1" in output
 
 
 def test_the_benchmark_compares_both_loops_on_the_same_grains(liggghts, fills, tmp_path):

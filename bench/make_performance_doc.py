@@ -215,6 +215,8 @@ STUDIES = [
      "3 seeds", "same_physics_willett_grouped_forces.csv", None, None),
     ("tried_session37", "37d. Tried and not kept (paper quarter in steady shear, 2 ranks)", "tried_session37.csv",
      None, None),
+    ("same_physics_paper_willett_grouped", "37e. The grouped forces at the paper's scale: one Willett run against "
+     "the list's order on the same packing", "same_physics_paper_willett_grouped.csv", None, None),
 ]
 
 

@@ -122,8 +122,8 @@ def test_grouped_forces_differ_from_the_list_order_by_rounding_only(liggghts, fi
     """Willett's default (a block's bridges on the gap added before its contacts) against the list's
     order (LIGGGHTS' bits, the tests above): other bytes in the restart files, as the grains' sums
     are rounded in another order, but the same grains to the particle dumps' printed digits
-    (1e-6 m here) after 1,236 steps of shear (a bridge force left out or added twice would move
-    grains by millimetres over that time)."""
+    (1e-6 m here) after 1,236 steps of shear (the surface tension changed by one part in 1,000, in
+    the list's order, moves grains by up to 0.19 mm over that time: measured when this was written)."""
     work, _ = fills
     outs = {}
     for order in (0, 1):

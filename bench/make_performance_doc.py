@@ -217,6 +217,8 @@ STUDIES = [
      None, None),
     ("same_physics_paper_willett_grouped", "37e. The grouped forces at the paper's scale: one Willett run against "
      "the list's order on the same packing", "same_physics_paper_willett_grouped.csv", None, None),
+    ("same_physics_linear_irreversible_grouped_forces", "37f. The grouped forces' physics for linear/irreversible: "
+     "the demo series, 3 seeds", "same_physics_linear_irreversible_grouped_forces.csv", None, None),
 ]
 
 

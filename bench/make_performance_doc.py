@@ -219,6 +219,12 @@ STUDIES = [
      "the list's order on the same packing", "same_physics_paper_willett_grouped.csv", None, None),
     ("same_physics_linear_irreversible_grouped_forces", "37f. The grouped forces' physics for linear/irreversible: "
      "the demo series, 3 seeds", "same_physics_linear_irreversible_grouped_forces.csv", None, None),
+    ("step_breakdown_paper", "38. What a step is made of: LIGGGHTS' timing table, dry against Willett 42 nl "
+     "(paper quarter in steady shear, 2 ranks)", "step_breakdown_paper.csv", None, None),
+    ("tried_session38", "38a. Tried and not kept: Willett's walk (paper quarter in steady shear, 2 ranks)",
+     "tried_session38.csv", None, None),
+    ("same_physics_paper_willett_grouped_3seeds", "38b. The grouped forces at the paper's scale judged by "
+     "three seeds' scatter (Willett 42 nl)", "same_physics_paper_willett_grouped_3seeds.csv", None, None),
 ]
 
 

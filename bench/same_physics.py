@@ -9,7 +9,9 @@ one sigma with 3 seeds, and |z| > 2 in one in twenty. Also the
 shear stage's wall time, paired, for the speed-up. With one seed in both (the paper scene),
 --scatter-from names a series of several seeds whose scatter judges the single difference; with
 one seed in the reference and several in the candidate (and no --scatter-from), the candidate's
-mean is set against the reference's value and judged by the candidate's own scatter.
+mean is set against the reference's value and judged by the candidate's own scatter. --rejudge
+CSV --scatter-from DIR judges the one-seed differences recorded in an earlier result anew, by
+DIR's scatter (when its runs are gone and a better yardstick has been measured).
 
     /usr/bin/python3 bench/same_physics.py --reference results/paper/demo --candidate DIR \\
         --cases dry,willett_42nl --name deck_speed [--label "what changed"]
@@ -50,22 +52,25 @@ def seed_scatter(series, case):
     return {key: float(np.std([r[key] for r in runs], ddof=1)) for key in runs[0]}
 
 
+def one_seed_verdict(difference, scatter):
+    """One seed's difference against a seed-to-seed scatter: the difference of two independent
+    realizations has a standard deviation of sqrt(2) times that scatter."""
+    return dict(mean_difference=difference, seed_scatter=scatter,
+                within_scatter=bool(abs(difference) <= scatter) if scatter == scatter else np.nan,
+                z=difference / (np.sqrt(2) * scatter) if scatter > 0 else np.nan)
+
+
 def compare_one_seed(case, seed, ref, cand, yardstick):
     """One seed in both series: the difference is one realization of chance (or of the change);
     it is judged against the seed-to-seed scatter of another series (`yardstick`, e.g. the
-    3-seed demo series of the same case); the difference of two independent realizations has
-    a standard deviation of sqrt(2) times that scatter."""
+    3-seed demo series of the same case), by one_seed_verdict."""
     rows = []
     for key in ref:
         row = {"case": case, "observable": key, "seeds": 1, "reference_mean": ref[key], "candidate_mean": cand[key]}
         if key == "shear_loop_s":
             row["speed_up"] = ref[key] / cand[key]
         else:
-            scatter = yardstick.get(key, np.nan)
-            difference = cand[key] - ref[key]
-            row.update(mean_difference=difference, seed_scatter=scatter,
-                       within_scatter=bool(abs(difference) <= scatter) if scatter == scatter else np.nan,
-                       z=difference / (np.sqrt(2) * scatter) if scatter > 0 else np.nan)
+            row.update(one_seed_verdict(cand[key] - ref[key], yardstick.get(key, np.nan)))
         rows.append(row)
     return rows
 
@@ -89,6 +94,24 @@ def compare_mean_to_one(case, ref, cands):
                        z=difference / (scatter * np.sqrt(1 + 1 / len(values))) if scatter > 0 else np.nan)
         rows.append(row)
     return rows
+
+
+def rejudge(recorded, scatter_from, cases):
+    """Recorded one-seed differences (an earlier same_physics CSV, whose runs may be gone) judged
+    anew by the seed-to-seed scatter of `scatter_from` (one_seed_verdict)."""
+    rows = []
+    earlier = pd.read_csv(recorded)
+    for case in cases:
+        yardstick = seed_scatter(scatter_from, case)
+        for _, old in earlier[(earlier["case"] == case) & (earlier["seeds"].astype(str) == "1")].iterrows():
+            row = {"case": case, "observable": old["observable"], "seeds": 1,
+                   "reference_mean": old["reference_mean"], "candidate_mean": old["candidate_mean"]}
+            if old["observable"] == "shear_loop_s":
+                row["speed_up"] = old["speed_up"]
+            else:
+                row.update(one_seed_verdict(old["mean_difference"], yardstick.get(old["observable"], np.nan)))
+            rows.append(row)
+    return pd.DataFrame(rows)
 
 
 def compare(reference, candidate, cases, scatter_from=None):
@@ -131,8 +154,10 @@ def compare(reference, candidate, cases, scatter_from=None):
 
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--reference", required=True)
-    p.add_argument("--candidate", required=True)
+    p.add_argument("--reference")
+    p.add_argument("--candidate")
+    p.add_argument("--rejudge", metavar="CSV", help="instead of --reference and --candidate: the one-seed "
+                   "differences of an earlier same_physics CSV, judged anew by --scatter-from's scatter")
     p.add_argument("--cases", default="dry,willett_42nl")
     p.add_argument("--name", required=True)
     p.add_argument("--label", default="")
@@ -141,7 +166,14 @@ def main(argv=None):
     p.add_argument("--out", default=os.path.join(ROOT, "bench", "results"))
     args = p.parse_args(argv)
     started = time.time()
-    table = compare(args.reference, args.candidate, args.cases.split(","), args.scatter_from)
+    if args.rejudge:
+        if not args.scatter_from:
+            p.error("--rejudge needs --scatter-from")
+        table = rejudge(args.rejudge, args.scatter_from, args.cases.split(","))
+    elif args.reference and args.candidate:
+        table = compare(args.reference, args.candidate, args.cases.split(","), args.scatter_from)
+    else:
+        p.error("give --reference and --candidate, or --rejudge and --scatter-from")
     table.insert(0, "change", args.label or args.name)
     path = os.path.join(args.out, "same_physics_{}.csv".format(args.name))
     table.to_csv(path, index=False, float_format="%.4g")

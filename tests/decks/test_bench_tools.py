@@ -535,3 +535,66 @@ def test_paper_cost_gives_a_run_its_seeds_filling_from_the_run_that_made_it():
     paper_cost.share_fills([made, reused, other_seed, other_series])
     assert reused["fill_min"] == 2.8 and reused["fill_from"] == "e2e/paper/dry_s179424673"
     assert other_seed["fill_from"] == "" and other_series["fill_from"] == ""
+
+
+def test_recorded_one_seed_differences_judged_anew(tmp_path, monkeypatch):
+    """bench/same_physics.py --rejudge: the differences of an earlier one-seed result, judged by
+    a new yardstick's scatter as compare_one_seed judges them; wall times keep their speed-up;
+    rows of other cases and of several seeds are left out."""
+    import same_physics
+    recorded = tmp_path / "earlier.csv"
+    pd.DataFrame([
+        dict(change="x", case="willett_42nl", observable="mu_m", seeds=1, reference_mean=0.145,
+             candidate_mean=0.138, mean_difference=-0.007, speed_up=np.nan),
+        dict(change="x", case="willett_42nl", observable="shear_loop_s", seeds=1, reference_mean=200.0,
+             candidate_mean=100.0, mean_difference=np.nan, speed_up=2.0),
+        dict(change="x", case="dry", observable="mu_m", seeds=1, reference_mean=0.14,
+             candidate_mean=0.15, mean_difference=0.01, speed_up=np.nan),
+        dict(change="x", case="willett_42nl", observable="c_Pa", seeds=3, reference_mean=6.0,
+             candidate_mean=7.0, mean_difference=1.0, speed_up=np.nan),
+    ]).to_csv(recorded, index=False)
+    monkeypatch.setattr(same_physics, "seed_scatter", lambda series, case: {"mu_m": 0.004})
+    table = same_physics.rejudge(str(recorded), "yardstick", ["willett_42nl"]).set_index("observable")
+    assert list(table.index) == ["mu_m", "shear_loop_s"]
+    assert table.loc["mu_m", "z"] == pytest.approx(-0.007 / (np.sqrt(2) * 0.004))
+    assert not table.loc["mu_m", "within_scatter"]
+    assert table.loc["shear_loop_s", "speed_up"] == pytest.approx(2.0)
+
+
+TIMING_LOG = """in.splitbottom: shearing
+Loop time of 14.1 on 2 procs for 4272 steps with 37359 atoms, finish time Wed Dec 23 15:51:10 2026
+
+
+Pair  time (%) = 9.8 (69.6)
+Neigh time (%) = 0.3 (2.1)
+Comm  time (%) = 0.65 (4.6)
+Outpt time (%) = 0.02 (0.2)
+Other time (%) = 3.3 (23.4)
+
+Nlocal:    18679.5 ave 18696 max 18663 min
+Nghost:    5367 ave 5388 max 5346 min
+Neighs:    96487.5 ave 98202 max 94773 min
+Neighbor list builds = 14
+Dangerous builds = 0
+Loop time of 2.1 on 2 procs for 618 steps with 37359 atoms, finish time Wed Dec 23 15:51:13 2026
+Pair  time (%) = 1.3 (62.2)
+"""
+
+
+def test_step_breakdown_reads_the_timed_loop_and_shares_the_difference():
+    """bench/step_breakdown.py: the timing table of the shear stage's first loop (not the
+    output window's after it), and per category Willett over dry and its share of the
+    difference in the loop's seconds."""
+    import step_breakdown
+    row = step_breakdown.timing_table("filling\nLoop time of 99 on 2 procs\nPair  time (%) = 50 (50)\n" + TIMING_LOG)
+    assert row == dict(pair_s=9.8, neigh_s=0.3, comm_s=0.65, outpt_s=0.02, other_s=3.3, ghosts=5367.0,
+                       listed_pairs=96487.5, builds=14)
+    runs = pd.DataFrame([dict(model="dry", seconds=10.0, pair_s=7.0, neigh_s=0.3, comm_s=0.6, outpt_s=0.0,
+                              other_s=2.1, builds=14, ghosts=4900.0, listed_pairs=108000.0),
+                         dict(model="willett", seconds=13.0, pair_s=9.4, neigh_s=0.3, comm_s=0.6, outpt_s=0.0,
+                              other_s=2.7, builds=14, ghosts=5400.0, listed_pairs=96000.0)])
+    table = step_breakdown.summary(runs).set_index("quantity")
+    assert table.loc["seconds", "willett_over_dry"] == pytest.approx(1.3)
+    assert table.loc["pair_s", "share_of_difference"] == pytest.approx(0.8)
+    assert table.loc["other_s", "share_of_difference"] == pytest.approx(0.2)
+    assert table.loc["seconds", "share_of_difference"] == pytest.approx(1.0)

@@ -225,6 +225,8 @@ STUDIES = [
      "tried_session38.csv", None, None),
     ("same_physics_paper_willett_grouped_3seeds", "38b. The grouped forces at the paper's scale judged by "
      "three seeds' scatter (Willett 42 nl)", "same_physics_paper_willett_grouped_3seeds.csv", None, None),
+    ("same_physics_paper_willett_list_order_s3", "38c. The grouped forces against the list's order on the "
+     "paper's third seed (Willett 42 nl)", "same_physics_paper_willett_list_order_s3.csv", None, None),
 ]
 
 

@@ -36,7 +36,8 @@ BUILDS = re.compile(r"^Neighbor list builds = (\d+)", re.M)
 
 def timing_table(log):
     """The timing table after the shear stage's first loop (the timed part of a resumed run)."""
-    start = log.find("Loop time", log.find("in.splitbottom: shearing"))
+    shearing = log.find("in.splitbottom: shearing")
+    start = log.find("Loop time", shearing) if shearing >= 0 else -1
     if start < 0:
         sys.exit("no shear-stage loop in the log")
     end = log.find("Dangerous builds", start)

@@ -98,6 +98,7 @@ def main(argv=None):
         if inputs and not os.path.isfile(os.path.join(inputs, "in.splitbottom")):
             p.error("no in.splitbottom in {}".format(inputs))
     started = time.time()
+    os.makedirs(args.out, exist_ok=True)  # (its tables are written after the rounds: not lost then)
     restarts = {model: os.path.abspath(path) if path else None
                 for model, path in (("dry", args.dry), ("willett", args.willett))}
     rows = []

@@ -2,6 +2,7 @@
 
 #include <mpi.h>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -41,16 +42,23 @@ inline bool allZero(const double *values, int n)
 } // namespace
 
 FixNeighlistBonded::FixNeighlistBonded(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), listed_(0.0), kept_(0.0), innerSkin_(0.0), innerOf_(0), innerStep_(-1), innerPairs_(0.0),
-    innerMade_(0.0)
+    Fix(lmp, narg, arg), listed_(0.0), kept_(0.0), innerSkin_(0.0), innerSteps_(0.0), innerOf_(0), innerStep_(-1),
+    innerPairs_(0.0), innerMade_(0.0)
 {
-    const char *const usage = "fix ID all neighlist/bonded [inner_skin S]";
-    if (narg != 3 && !(narg == 5 && std::string(arg[3]) == "inner_skin"))
+    const char *const usage = "fix ID all neighlist/bonded [inner_skin S [inner_steps N]]";
+    const bool withSkin = narg >= 5 && std::string(arg[3]) == "inner_skin";
+    const bool withSteps = narg == 7 && withSkin && std::string(arg[5]) == "inner_steps";
+    if (narg != 3 && !(narg == 5 && withSkin) && !withSteps)
         error->all(FLERR, (std::string("fix neighlist/bonded: expected ") + usage).c_str());
-    if (narg == 5) {
+    if (withSkin) {
         if (!wetgran::parseFiniteNumber(arg[4], innerSkin_) || !(innerSkin_ > 0.0))
             error->all(FLERR, (std::string("fix neighlist/bonded: inner_skin must be a length > 0 and at most the "
                                            "neighbour skin (got '") + arg[4] + "')").c_str());
+    }
+    if (withSteps) {
+        if (!wetgran::parseFiniteNumber(arg[6], innerSteps_) || !(innerSteps_ >= 0.0) || innerSteps_ > 1e9)
+            error->all(FLERR, (std::string("fix neighlist/bonded: inner_steps must be a number of steps from 0 "
+                                           "to 1e9 (got '") + arg[6] + "')").c_str());
     }
     if (igroup != 0)
         error->all(FLERR, "fix neighlist/bonded: the group must be all (it cuts the pair style's one list)");
@@ -104,7 +112,7 @@ void FixNeighlistBonded::pre_force(int)
         return;
     }
     if (innerSkin_ <= 0.0) return;
-    if (movedHalfInnerSkin()) makeInner();
+    if (movedItsShare()) makeInner();
     else innerStep_ = update->ntimestep;
 }
 
@@ -173,19 +181,23 @@ void FixNeighlistBonded::trim()
 }
 
 // The inner list: the cut of trim() with inner_skin for a skin, as places in LIGGGHTS' list (which
-// keeps its pairs). A pair of it left out has no history and lies beyond r_i + r_j + S, or lies
-// beyond (r_i + r_j) * contactDistanceFactor + S: until a grain has moved S/2 it can neither
-// touch nor come within the contact distance, so the pair loop would do nothing to it but set
-// the contact flag of a pair without history on the gap, which no force reads (trim()).
+// keeps its pairs). A pair of it left out has no history and lies beyond r_i + r_j + b_i + b_j,
+// or lies beyond (r_i + r_j) * contactDistanceFactor + b_i + b_j (b: each grain's share of the
+// skin, S/2 without inner_steps): until a grain has moved its b it can neither touch nor come
+// within the contact distance, so the pair loop would do nothing to it but set the contact flag
+// of a pair without history on the gap, which no force reads (trim()).
 void FixNeighlistBonded::makeInner()
 {
     NeighList *list = force->pair->list;
     NeighList *history = historyOf(list);
     double **x = atom->x;
     const double *radius = atom->radius;
-    const double skin = innerSkin_, factor = neighbor->contactDistanceFactor;
+    const double factor = neighbor->contactDistanceFactor;
     const int dnum = history->dnum;
     const int nlocal = atom->nlocal;
+    const int nall = nlocal + atom->nghost;
+    setShares(nall);
+    const double *const share = &innerShare_[0];
     inner_.start.assign(nlocal, 0);
     inner_.count.assign(nlocal, 0);
     inner_.places.clear();
@@ -193,18 +205,17 @@ void FixNeighlistBonded::makeInner()
         const int i = list->ilist[ii];
         const int *const neighbours = list->firstneigh[i];
         const double *const values = history->firstdouble[i];
-        const double xi = x[i][0], yi = x[i][1], zi = x[i][2], ri = radius[i];
+        const double xi = x[i][0], yi = x[i][1], zi = x[i][2], ri = radius[i], bi = share[i];
         inner_.start[i] = static_cast<int>(inner_.places.size());
         for (int jj = 0; jj < list->numneigh[i]; ++jj) {
             const int j = neighbours[jj] & NEIGHMASK;
             const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
-            const double radsum = ri + radius[j];
-            const double reach = allZero(values + jj * dnum, dnum) ? radsum + skin : radsum * factor + skin;
+            const double radsum = ri + radius[j], margin = bi + share[j];
+            const double reach = allZero(values + jj * dnum, dnum) ? radsum + margin : radsum * factor + margin;
             if (dx * dx + dy * dy + dz * dz < reach * reach) inner_.places.push_back(jj);
         }
         inner_.count[i] = static_cast<int>(inner_.places.size()) - inner_.start[i];
     }
-    const int nall = nlocal + atom->nghost;
     innerX_.resize(3 * static_cast<size_t>(nall));
     for (int i = 0; i < nall; ++i)
         for (int k = 0; k < 3; ++k) innerX_[3 * i + k] = x[i][k];
@@ -214,24 +225,50 @@ void FixNeighlistBonded::makeInner()
     innerMade_ += 1.0;
 }
 
-// Whether a grain of this rank's, owned or ghost, has moved half the inner skin since the inner
-// list was made. Each rank decides for its own list, without a collective call (one more per
-// step would make the ranks wait for each other once more per step). Between LIGGGHTS' rebuilds
-// the ghosts keep their places in the arrays. The trigger is a millionth short of S/2, so that
-// rounding cannot let a pair close by S.
-bool FixNeighlistBonded::movedHalfInnerSkin() const
+// Whether a grain of this rank's, owned or ghost, has moved its share of the inner skin since
+// the inner list was made (setShares). Each rank decides for its own list, without a collective
+// call (one more per step would make the ranks wait for each other once more per step). Between
+// LIGGGHTS' rebuilds the ghosts keep their places in the arrays.
+bool FixNeighlistBonded::movedItsShare() const
 {
     const int nall = atom->nlocal + atom->nghost;
     if (static_cast<int>(innerX_.size()) != 3 * nall) return true;
     double **x = atom->x;
-    const double half = 0.5 * innerSkin_ * (1.0 - 1e-6), trigger = half * half;
+    const double *const trigger = &innerTrigger_[0];
     int moved = 0;
     for (int i = 0; i < nall; ++i) {
         const double dx = x[i][0] - innerX_[3 * i], dy = x[i][1] - innerX_[3 * i + 1],
                      dz = x[i][2] - innerX_[3 * i + 2];
-        moved |= dx * dx + dy * dy + dz * dz > trigger;
+        moved |= dx * dx + dy * dy + dz * dz > trigger[i];
     }
     return moved != 0;
+}
+
+// Each grain's share of the inner skin, b: a pair is kept in the inner list within a gap of
+// b_i + b_j (beyond contact, or beyond the contact distance for a bonded pair), and the list is
+// made anew once a grain has moved its b (a millionth short, so that rounding cannot let a pair
+// close by b_i + b_j). Without inner_steps every b is S/2. With inner_steps N, a grain gets what
+// it would travel in N steps at its present speed, if that is more (at most half the
+// neighbour skin, where LIGGGHTS' own rebuild takes over): the few fastest grains of a shear
+// cell no longer set how often the list is made for all the others, so S can be thin. Any b keeps the trajectory: only how many pairs are walked and how often the
+// list is made depend on it.
+void FixNeighlistBonded::setShares(int nall)
+{
+    innerShare_.resize(nall);
+    innerTrigger_.resize(nall);
+    const double half = 0.5 * innerSkin_, cap = std::max(half, 0.5 * neighbor->skin);
+    const double travel = innerSteps_ * update->dt;
+    double **v = atom->v;
+    for (int i = 0; i < nall; ++i) {
+        double b = half;
+        if (travel > 0.0) {
+            const double speed = std::sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
+            b = std::min(cap, std::max(half, speed * travel));
+        }
+        innerShare_[i] = b;
+        const double shy = b * (1.0 - 1e-6);
+        innerTrigger_[i] = shy * shy;
+    }
 }
 
 double FixNeighlistBonded::compute_vector(int n)

@@ -2,7 +2,7 @@
 // the next rebuild, for cohesion styles whose forces beyond contact need a bond formed at contact
 // (willett/capillary, linear/irreversible).
 //
-//   fix ID all neighlist/bonded [inner_skin S]
+//   fix ID all neighlist/bonded [inner_skin S [inner_steps N]]
 //
 // LIGGGHTS lists every pair out to (r_i + r_j) * contactDistanceFactor + skin: one factor for all
 // pairs, set by the smallest pair's bond range (neigh_gran.cpp). A pair without a bond only
@@ -19,6 +19,11 @@
 // list, made anew whenever a grain has moved S/2 since it was made (and at each rebuild). So
 // LIGGGHTS' list can take a thick skin and be rebuilt rarely, while the pair loop sees what a
 // thin one would hold. The same trajectory again, bit for bit.
+//
+// inner_steps N (>= 0, default 0): each grain's share b of the inner skin is what it travels in N
+// steps at its speed when the list is made, if that is more than S/2 (at most half the
+// neighbour skin); a pair is kept within a gap of b_i + b_j and the list is made anew once a
+// grain has moved its own b. A few fast grains then no longer make the list anew for all.
 //
 // Global vector (thermo: f_ID[1] ... f_ID[4]), summed over the ranks:
 //   [1] pairs LIGGGHTS listed at its last rebuild   [2] pairs kept
@@ -59,14 +64,17 @@ private:
     NeighList *historyOf(NeighList *list);
     void trim();
     void makeInner();
-    bool movedHalfInnerSkin() const;
+    bool movedItsShare() const;
+    void setShares(int nall);
 
     double listed_, kept_;  // this rank's pairs at that build
     double innerSkin_;      // 0: no inner list
+    double innerSteps_;     // inner_steps: a fast grain's share of the skin, in steps of its travel (0: S/2)
     InnerList inner_;
     const NeighList *innerOf_;
     bigint innerStep_;              // the step the inner list was last made or checked for
     std::vector<double> innerX_;    // the positions of this rank's grains (owned, ghosts) when it was made
+    std::vector<double> innerShare_, innerTrigger_;  // per grain: its share b of the skin, (b (1 - 1e-6))^2
     double innerPairs_, innerMade_;
 };
 

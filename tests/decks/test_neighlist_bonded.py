@@ -56,15 +56,17 @@ def test_same_trajectory_on_two_ranks(liggghts, tmp_path):
         assert a.read() == b.read()
 
 
-@pytest.mark.parametrize("cohesion", ["willett/capillary", "linear/irreversible"])
-def test_inner_list_same_trajectory_to_the_bit(liggghts, tmp_path, cohesion):
+@pytest.mark.parametrize("cohesion,inner_steps", [("willett/capillary", 0), ("linear/irreversible", 0),
+                                                  ("willett/capillary", 100)])
+def test_inner_list_same_trajectory_to_the_bit(liggghts, tmp_path, cohesion, inner_steps):
     """The fused pair loop walking the fix's inner list (a quarter of the skin) against it walking
     the whole cut list. (Either of two faults made on purpose, the inner reach of a pair without
     history without the inner skin, or a trigger at twice the inner skin, changes the trajectory
-    of the Willett case within 10,000 steps.)"""
+    of the Willett case within 10,000 steps.) With inner_steps 100, the falling grains' shares of
+    the skin come from their speeds (0.1 m/s: 50 um, against the skin's 25 um a grain)."""
     common = dict(trim=1, fused=1, cohesion=cohesion, steps=10000)
     log_whole, whole = _run(liggghts, tmp_path / "whole", inner_skin_frac=0, **common)
-    log_inner, inner = _run(liggghts, tmp_path / "inner", inner_skin_frac=0.1, **common)
+    log_inner, inner = _run(liggghts, tmp_path / "inner", inner_skin_frac=0.1, inner_steps=inner_steps, **common)
     assert "the fused pair loop" in log_inner
     with open(whole) as a, open(inner) as b:
         assert a.read() == b.read()
@@ -72,7 +74,10 @@ def test_inner_list_same_trajectory_to_the_bit(liggghts, tmp_path, cohesion):
     pairs, made = _thermo_inner(inner)
     assert 0 < pairs[-1] < kept[-1], (pairs, kept)
     # Made anew between LIGGGHTS' rebuilds, not only at them.
-    assert made[-1] > 2 * _builds(log_inner), (made[-1], _builds(log_inner))
+    assert made[-1] > (2 if inner_steps == 0 else 1) * _builds(log_inner), (made[-1], _builds(log_inner))
+    if inner_steps:  # and less often than with every grain's share half the skin
+        _, uniform = _run(liggghts, tmp_path / "uniform", inner_skin_frac=0.1, **common)
+        assert made[-1] < 0.8 * _thermo_inner(uniform)[1][-1], (made, _thermo_inner(uniform))
 
 
 def test_inner_list_same_trajectory_on_two_ranks(liggghts, tmp_path):
@@ -83,16 +88,19 @@ def test_inner_list_same_trajectory_on_two_ranks(liggghts, tmp_path):
         assert a.read() == b.read()
 
 
-def test_inner_list_follows_the_ghosts(liggghts, tmp_path):
+@pytest.mark.parametrize("inner_steps", [0, 150])
+def test_inner_list_follows_the_ghosts(liggghts, tmp_path, inner_steps):
     """inputs/verify/in.inner_list_ghosts: a grain at rest on rank 0 and one coming at it from rank
     1, a ghost on rank 0; LIGGGHTS' list is not rebuilt before they touch, so rank 0 must make its
     inner list anew on the ghost's motion. (Watching the owned grains only, a fault made on
-    purpose, gives other bytes here and passes the pour above.)"""
+    purpose, gives other bytes here and passes the pour above; with inner_steps 150, so does a
+    reach of the inner skin instead of the two grains' shares of it.)"""
     deck = os.path.join(run_cases.HERE, "in.inner_list_ghosts")
     outs = {}
     for frac in (0, 0.02):
         outs[frac] = str(tmp_path / "final_{}.txt".format(frac))
-        run_cases.run_deck(liggghts, deck, {"inner_skin_frac": frac, "out": outs[frac]}, str(tmp_path), nprocs=2)
+        variables = {"inner_skin_frac": frac, "inner_steps": inner_steps, "out": outs[frac]}
+        run_cases.run_deck(liggghts, deck, variables, str(tmp_path), nprocs=2)
     grains = np.loadtxt(open(outs[0]).read().splitlines()[-2:])  # the last snapshot's two grains
     assert grains[0, 6] < -0.1, grains  # the grain at rest was hit
     with open(outs[0]) as a, open(outs[0.02]) as b:
@@ -137,8 +145,9 @@ def test_keeps_dry_reach_and_pairs_with_history(liggghts, tmp_path):
 @pytest.mark.parametrize("deck,message", [
     ("cohesion sjkr", "cohesion model must be willett/capillary or linear/irreversible"),
     ("group", "the group must be all"),
-    ("argument", "expected fix ID all neighlist/bonded [inner_skin S]"),
+    ("argument", "expected fix ID all neighlist/bonded [inner_skin S [inner_steps N]]"),
     ("inner_skin 0", "inner_skin must be a length > 0 and at most the neighbour skin (got '0')"),
+    ("inner_steps -1", "inner_steps must be a number of steps from 0 to 1e9 (got '-1')"),
     ("inner_skin thick", "inner_skin (0.00025) must be > 0 and at most the neighbour skin (0.0002)"),
 ])
 def test_refuses(liggghts, tmp_path, deck, message):
@@ -154,6 +163,8 @@ def test_refuses(liggghts, tmp_path, deck, message):
     elif deck == "argument":
         variables = {"trim": 1}
         text = text.replace('"fix trim all neighlist/bonded"', '"fix trim all neighlist/bonded 0.001"')
+    elif deck == "inner_steps -1":
+        variables = {"trim": 1, "fused": 1, "inner_skin_frac": 0.1, "inner_steps": -1}
     elif deck == "inner_skin 0":
         variables = {"trim": 1, "fused": 1}
         text = text.replace('"fix trim all neighlist/bonded"', '"fix trim all neighlist/bonded inner_skin 0"')
@@ -164,3 +175,10 @@ def test_refuses(liggghts, tmp_path, deck, message):
     variables.update(out=str(tmp_path / "final.txt"), steps=10)
     proc = run_cases.run_deck(liggghts, str(altered), variables, str(tmp_path), check=False)
     assert proc.returncode != 0 and "ERROR" in proc.stdout and message in proc.stdout, proc.stdout[-2000:]
+
+
+def test_the_deck_refuses_negative_inner_steps(liggghts, tmp_path):
+    """inputs/models/willett.in stops on inner_steps < 0 with its name, before the fix sees it."""
+    from test_splitbottom import run_splitbottom
+    output = run_splitbottom(liggghts, tmp_path, check=False, scene="tiny", model="willett", inner_steps=-5)
+    assert "bad_input: inner_steps (fix neighlist/bonded inner_steps, a number of steps) must be >= 0" in output

@@ -227,6 +227,17 @@ STUDIES = [
      "three seeds' scatter (Willett 42 nl)", "same_physics_paper_willett_grouped_3seeds.csv", None, None),
     ("same_physics_paper_willett_list_order_s3", "38c. The grouped forces against the list's order on the "
      "paper's third seed (Willett 42 nl)", "same_physics_paper_willett_list_order_s3.csv", None, None),
+    ("build_cost_inner_budget", "39. Each grain's share of the inner skin from its speed: Willett's inner list "
+     "at 0.03 r_max with inner_steps 300 against 0.10 r_max (paper quarter in steady shear, 2 ranks)",
+     "build_cost_inner_budget_ratios.csv", None, None),
+    ("inner_share_counts", "39b. What the inner list holds and how often it is made, by inner skin and "
+     "inner_steps (paper quarter in steady shear, Willett 42 nl, 2 ranks)", "inner_share_counts.csv", None, None),
+    ("tried_session39", "39c. Tried and not kept: other grains' rows, and dry with the inner list (paper quarter "
+     "in steady shear, 2 ranks)", "tried_session39.csv", None, None),
+    ("build_cost_inner_budget_late", "39d. Study 39 resumed late in the shear (t = 7.6 s): the inner shares and "
+     "Willett over dry where the bridges on the gap have grown by half (paper quarter, 2 ranks)",
+     "build_cost_inner_budget_late_ratios.csv", None, None),
+    ("inner_share_counts_late", "39e. The counts of 39b at t = 7.6 s", "inner_share_counts_late.csv", None, None),
 ]
 
 

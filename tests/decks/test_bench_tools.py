@@ -19,6 +19,7 @@ sys.path.insert(0, os.path.join(ROOT, "bench"))
 import balance_cost  # noqa: E402
 import cache_sim  # noqa: E402
 import fill_step  # noqa: E402
+import inner_share_counts  # noqa: E402
 import perf_phases  # noqa: E402
 import shear_speed  # noqa: E402
 import splitbottom_runs  # noqa: E402
@@ -598,3 +599,21 @@ def test_step_breakdown_reads_the_timed_loop_and_shares_the_difference():
     assert table.loc["pair_s", "share_of_difference"] == pytest.approx(0.8)
     assert table.loc["other_s", "share_of_difference"] == pytest.approx(0.2)
     assert table.loc["seconds", "share_of_difference"] == pytest.approx(1.0)
+
+
+def test_inner_share_counts_reads_the_first_run_and_sets_the_thermo_columns(tmp_path):
+    """bench/inner_share_counts.py: the fix's values on the timed run's last thermo line (not on
+    the output run after it, which starts again at its last step), and a copy of the inputs
+    whose shear stage prints them."""
+    log = "\n".join([
+        "    Step           Time            pct    Atoms         nc_sum        w_probe       bonded_l",
+        "   60000              0       92.4    37359         223180      1.01         282635         193043         154621              2 ",
+        "   64272    0.069161066       99.0    37359         223698      0.98         282744         192975         154817            117 ",
+        "Loop time of 12.5 on 2 procs for 4272 steps with 37359 atoms",
+        "   64272    0.069161066       99.0    37359         223334      0.98         282725         192975         154813              2 ",
+        "   64890    0.079166108        100    37359         223283      1.00         282755         192947         154800             33 "])
+    counts = inner_share_counts.first_loop_counts(log)
+    assert counts == dict(listed_pairs=282744, kept_pairs=192975, inner_pairs=154817, inner_lists_made=117)
+    copy = inner_share_counts.inputs_with_counts(str(tmp_path))
+    shear = open(os.path.join(copy, "splitbottom", "shear.in")).read()
+    assert 'variable model_thermo string "{}"'.format(inner_share_counts.COLUMNS) in shear

@@ -250,8 +250,9 @@ bool FixNeighlistBonded::movedItsShare() const
 // close by b_i + b_j). Without inner_steps every b is S/2. With inner_steps N, a grain gets what
 // it would travel in N steps at its present speed, if that is more (at most half the
 // neighbour skin, where LIGGGHTS' own rebuild takes over): the few fastest grains of a shear
-// cell no longer set how often the list is made for all the others, so S can be thin. Any b keeps the trajectory: only how many pairs are walked and how often the
-// list is made depend on it.
+// cell no longer set how often the list is made for all the others, so S can be thin. Any b
+// keeps the trajectory: only how many pairs are walked and how often the list is made depend
+// on it.
 void FixNeighlistBonded::setShares(int nall)
 {
     innerShare_.resize(nall);

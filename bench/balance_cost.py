@@ -14,7 +14,6 @@ Writes bench/results/balance_cost.csv (every run) and balance_cost.meta.json.
 """
 import argparse
 import os
-import struct
 import sys
 import time
 
@@ -28,28 +27,7 @@ import shear_speed  # noqa: E402
 import splitbottom_runs  # noqa: E402
 
 
-def restart_step(path):
-    """The time step a LIGGGHTS 3.8 restart file was written at: its header is (flag, value)
-    pairs, strings as (flag, length, bytes): VERSION, SMALLINT, TAGINT, BIGINT, UNITS, then
-    NTIMESTEP as a 64-bit integer (write_restart.cpp, WriteRestart::header)."""
-    with open(path, "rb") as f:
-        head = f.read(4096)
-    offset = 0
-
-    def take(fmt):
-        nonlocal offset
-        value = struct.unpack_from(fmt, head, offset)
-        offset += struct.calcsize(fmt)
-        return value
-
-    for kind in ("string", "int", "int", "int", "string"):
-        _flag, value = take("<ii")
-        if kind == "string":
-            offset += value
-    flag, = take("<i")
-    if flag != 5:
-        sys.exit("{}: not a LIGGGHTS 3.8 restart file (no time step where expected)".format(path))
-    return take("<q")[0]
+restart_step = splitbottom_runs.restart_step  # (its home; bench/paper.py needs it too)
 
 
 def resume(liggghts, restart, scene, steps, zbalance, work, model="dry", model_vars=None, nprocs=2, dt_out=0.01):

@@ -196,7 +196,8 @@ def run_one(args, case, seed):
             variables["dt_frac"] = "{:.17g}".format(own)
             print("paper: {} seed {}: resuming from {} (attempt {})".format(case.name, seed, restart,
                                                                            len(attempts) + 1), flush=True)
-        attempts.append({"start": time.time(), "resumed_from": restart})
+        attempts.append({"start": time.time(), "resumed_from": restart,
+                         "resumed_step": splitbottom_runs.restart_step(restart) if restart else 0})
         json.dump(attempts, open(os.path.join(work, "attempts.json"), "w"), indent=1)
         try:
             text, _ = splitbottom_runs.run(args.liggghts, work, variables, args.np,
@@ -212,6 +213,26 @@ def run_one(args, case, seed):
     return record_run(args, case, seed, attempts, text, time.time())
 
 
+def counted_loops(attempts):
+    """The shear parts a run is made of: each attempt's, but only up to the step the next attempt
+    resumed from. A part finished just before the run was cut short, whose restart file was cut
+    short as it was written, is run again from the file before (its wall time still counts)."""
+    loops = []
+    for k, attempt in enumerate(attempts):
+        parts = attempt.get("shear_loops", [])
+        resumed_next = attempts[k + 1].get("resumed_step") if k + 1 < len(attempts) else None
+        if resumed_next is not None:
+            step, kept = attempt.get("resumed_step") or 0, []
+            for part in parts:
+                step += part[1]
+                if step > resumed_next:
+                    break
+                kept.append(part)
+            parts = kept
+        loops += [tuple(part) for part in parts]
+    return loops
+
+
 def record_run(args, case, seed, attempts, text, end):
     """A finished run's last attempt (LIGGGHTS' output `text`, ended at epoch `end`) into its
     attempts.json; its post-processing and results (summary.json last: it marks the run done)."""
@@ -219,7 +240,7 @@ def record_run(args, case, seed, attempts, text, end):
     attempts[-1].update(wall_s=end - attempts[-1]["start"], shear_loops=splitbottom_runs.shear_loops(text))
     json.dump(attempts, open(os.path.join(work, "attempts.json"), "w"), indent=1)
     wall = sum(a.get("wall_s", 0.0) for a in attempts)
-    loops = [loop for a in attempts for loop in a.get("shear_loops", [])]
+    loops = counted_loops(attempts)
     probes = THERMO_PROBE.findall(text)
     post_args = cli.parse([out, "--out", os.path.join(out, "post")])
     result = cli.coarse_grain(out, post_args)

@@ -3,6 +3,7 @@ under mpirun, by run_cases.run_deck), and the loop times LIGGGHTS prints for eac
 import math
 import os
 import re
+import struct
 import sys
 import time
 
@@ -68,6 +69,30 @@ def loops(text, pauses=None):
     """(seconds, steps, atoms) of each `run` in LIGGGHTS' output; with pauses (read_pause_log),
     the seconds the run was not stopped."""
     return [(loop_seconds(t, finish, pauses), int(s), int(n)) for t, _, s, n, finish in LOOP.findall(text)]
+
+
+def restart_step(path):
+    """The time step a LIGGGHTS 3.8 restart file was written at: its header is (flag, value)
+    pairs, strings as (flag, length, bytes): VERSION, SMALLINT, TAGINT, BIGINT, UNITS, then
+    NTIMESTEP as a 64-bit integer (write_restart.cpp, WriteRestart::header)."""
+    with open(path, "rb") as f:
+        head = f.read(4096)
+    offset = 0
+
+    def take(fmt):
+        nonlocal offset
+        value = struct.unpack_from(fmt, head, offset)
+        offset += struct.calcsize(fmt)
+        return value
+
+    for kind in ("string", "int", "int", "int", "string"):
+        _flag, value = take("<ii")
+        if kind == "string":
+            offset += value
+    flag, = take("<i")
+    if flag != 5:
+        sys.exit("{}: not a LIGGGHTS 3.8 restart file (no time step where expected)".format(path))
+    return take("<q")[0]
 
 
 def shear_loops(text, pauses=None):

@@ -83,6 +83,19 @@ def test_a_run_cut_short_goes_on_from_its_restart_file(liggghts, tmp_path):
     assert summary["wall_s"] == sum(a["wall_s"] for a in attempts) and attempts[0]["wall_s"] > 0
 
 
+def test_parts_run_again_after_a_cut_short_restart_file_count_once():
+    """bench/paper.py's counted_loops: an attempt cut short after its part to step 600 ended but
+    while restart.1 was written goes on from step 300 (restart.0); the part to 600 is counted once,
+    from the attempt that ran it last. An attempt recorded before resumed_step existed counts all."""
+    sys.path.insert(0, os.path.join(ROOT, "bench"))
+    import paper
+    first = {"resumed_step": 0, "shear_loops": [[2.0, 300, 9], [2.1, 300, 9]]}
+    second = {"resumed_step": 300, "shear_loops": [[2.2, 300, 9], [2.3, 336, 9]]}
+    assert paper.counted_loops([first, second]) == [(2.0, 300, 9), (2.2, 300, 9), (2.3, 336, 9)]
+    assert sum(n for _, n, _ in paper.counted_loops([first, dict(second, resumed_step=600)])) == 600 + 636
+    assert len(paper.counted_loops([{"shear_loops": [[1.0, 300, 9]] * 2}, {"shear_loops": [[1.0, 300, 9]]}])) == 3
+
+
 def test_a_resumed_run_keeps_its_time_step(tmp_path):
     """The step a run was started with, t_c/dt, from its run_info.json (what a resumed run is given)."""
     sys.path.insert(0, os.path.join(ROOT, "bench"))

@@ -11,6 +11,7 @@ import pytest
 from scipy.spatial import cKDTree
 
 import run_cases
+from test_splitbottom import run_splitbottom
 
 DECK = os.path.join(run_cases.HERE, "in.neighlist_bonded")
 
@@ -179,6 +180,5 @@ def test_refuses(liggghts, tmp_path, deck, message):
 
 def test_the_deck_refuses_negative_inner_steps(liggghts, tmp_path):
     """inputs/models/willett.in stops on inner_steps < 0 with its name, before the fix sees it."""
-    from test_splitbottom import run_splitbottom
     output = run_splitbottom(liggghts, tmp_path, check=False, scene="tiny", model="willett", inner_steps=-5)
     assert "bad_input: inner_steps (fix neighlist/bonded inner_steps, a number of steps) must be >= 0" in output

@@ -6,8 +6,10 @@
 // Properties: liquidBridgeVolume V_b [m^3] per type pair (>= 0; 0 = dry pair), surfaceTension
 // gamma [N/m] (scalar, > 0), contactAngle theta [degrees] per type (0 <= theta < 90; a pair uses
 // the mean of its two types). A bridge forms when a pair first touches and breaks for good when
-// the gap exceeds s_crit. Its constants (f_max, 1/length, s_crit) are cached in the contact
-// history when it forms, so the hot path needs no pow/cbrt/cos.
+// the gap exceeds s_crit. The contact history holds only its flag: its constants (f_max,
+// 1/length, s_crit) follow from the radii and the type pair's constants (computed once per run,
+// so the hot path needs no pow/cbrt/cos). Caching them in the history cost more than computing
+// them: three more values per listed pair to load, copy and migrate (doc/performance.md, 40).
 #ifdef COHESION_MODEL
 COHESION_MODEL(COHESION_WILLETT_CAPILLARY,willett/capillary,42)
 #else
@@ -45,16 +47,14 @@ public:
         CohesionModelBase(lmp, hsetup, cmb),
         vb_(NULL),
         thetaDeg_(NULL),
+        typeStride_(0),
         gamma_(0.0),
-        // One flag and the three cached constants of wetgran::laws::WillettBridge, in order.
+        // The bridge's flag: 1 from its first contact until it ruptures.
         bridgeOffset_(hsetup->add_history_value("willettBridge", "0")),
         owner_(hsetup),
         tangentialReduce_(false),
         eventCorrection_(true)
     {
-        hsetup->add_history_value("willettFmax", "0");
-        hsetup->add_history_value("willettInvLength", "0");
-        hsetup->add_history_value("willettSCrit", "0");
     }
 
     void registerSettings(Settings &settings)
@@ -84,6 +84,14 @@ public:
                               maxType);
         theta_.assign(maxType + 1, 0.0);
         for (int i = 1; i <= maxType; ++i) theta_[i] = thetaDeg_[i] * M_PI / 180.0;
+        typeStride_ = maxType + 1;
+        const wetgran::laws::WillettPairConstants dry = {0.0, 0.0, 0.0, 0.0, 0.0};
+        pairConstants_.assign(typeStride_ * typeStride_, dry);
+        for (int i = 1; i <= maxType; ++i)
+            for (int j = 1; j <= maxType; ++j)
+                if (vb_[i][j] > 0.0)
+                    pairConstants_[i * typeStride_ + j] =
+                        wetgran::laws::willettPairConstants(vb_[i][j], gamma_, pairTheta(i, j));
 
         if (force->cg_active()) error->cg(FLERR, kCaller);
 
@@ -107,8 +115,9 @@ public:
     {
         double *const h = &sidata.contact_history[bridgeOffset_];
         const bool formed = h[0] == 0.0;
-        if (formed && !formBridge(sidata, h)) return;
-        const wetgran::laws::WillettBridge bridge = {h[1], h[2], h[3]};
+        if (formed && vb_[sidata.itype][sidata.jtype] <= 0.0) return;  // a dry pair forms no bridge
+        const wetgran::laws::WillettBridge bridge = bridgeOf(sidata);
+        if (formed) formBridge(sidata, bridge, h);
         const double fn = wetgran::willettTouchingForce(sidata, bridge, formed, eventCorrection_, update->dt);
         if (sidata.contact_flags) *sidata.contact_flags |= CONTACT_COHESION_MODEL;
 
@@ -126,13 +135,13 @@ public:
             if (scdata.contact_flags) *scdata.contact_flags &= ~CONTACT_COHESION_MODEL;
             return;
         }
-        const wetgran::laws::WillettBridge bridge = {h[1], h[2], h[3]};
+        const wetgran::laws::WillettBridge bridge = bridgeOf(scdata);
         const double r = std::sqrt(scdata.rsq);
         const double s = r - scdata.radsum;
         bool ruptured;
         const double fn = wetgran::willettGapForce(scdata, bridge, s, eventCorrection_, update->dt, ruptured);
         if (ruptured) {
-            h[0] = h[1] = h[2] = h[3] = 0.0;
+            h[0] = 0.0;
             if (scdata.contact_flags) *scdata.contact_flags &= ~CONTACT_COHESION_MODEL;
             if (fn == 0.0) return;
         } else {
@@ -146,8 +155,11 @@ public:
     }
 
     // For the fused loop's lanes (src-plugin/fused/cohesion_lanes.h): where the bridge's flag
-    // and f_max sit in the history, and the switches that change its touching force.
+    // sits in the history, the type pairs' constants (index itype * typeStride + jtype) and the
+    // switches that change its touching force.
     int bridgeHistoryOffset() const { return bridgeOffset_; }
+    const wetgran::laws::WillettPairConstants *pairConstants() const { return &pairConstants_[0]; }
+    int typeStride() const { return typeStride_; }
     bool eventCorrection() const { return eventCorrection_; }
     bool tangentialReduce() const { return tangentialReduce_; }
 
@@ -161,29 +173,27 @@ private:
 
     double pairTheta(int itype, int jtype) const { return 0.5 * (theta_[itype] + theta_[jtype]); }
 
-    // Computes and caches the bridge constants; false (no bridge) for a dry pair (V_b = 0).
-    bool formBridge(const SurfacesIntersectData &sidata, double *h)
+    // The constants of the pair's bridge (of a wet type pair: V_b > 0).
+    wetgran::laws::WillettBridge bridgeOf(const SurfacesCloseData &data) const
     {
-        const int itype = sidata.itype, jtype = sidata.jtype;
-        const double vb = vb_[itype][jtype];
-        if (vb <= 0.0) return false;
-        const double rEff = sidata.is_wall
-                                ? wetgran::laws::willettEffectiveRadiusWall(sidata.radi)
-                                : wetgran::laws::willettEffectiveRadius(sidata.radi, sidata.radj);
-        const wetgran::laws::WillettBridge b =
-            wetgran::laws::willettBridge(rEff, vb, gamma_, pairTheta(itype, jtype));
+        const double rEff = data.is_wall ? wetgran::laws::willettEffectiveRadiusWall(data.radi)
+                                         : wetgran::laws::willettEffectiveRadius(data.radi, data.radj);
+        return wetgran::laws::willettBridge(rEff, pairConstants_[data.itype * typeStride_ + data.jtype]);
+    }
+
+    // A new bridge: its range checked against LIGGGHTS' contact distance, and its flag set.
+    void formBridge(const SurfacesIntersectData &sidata, const wetgran::laws::WillettBridge &b, double *h)
+    {
         wetgran::checkBondRange(neighbor, error, kStyle, "rupture distance", b.sCrit, wetgran::kWillettReserve, sidata.radi,
                                 sidata.radj, sidata.is_wall);
         h[0] = 1.0;
-        h[1] = b.fmax;
-        h[2] = b.invLength;
-        h[3] = b.sCrit;
-        return true;
     }
 
     double **vb_;
     double *thetaDeg_;
     std::vector<double> theta_;  // radians, per type
+    std::vector<wetgran::laws::WillettPairConstants> pairConstants_;  // per type pair (zero: dry)
+    int typeStride_;
     double gamma_;
     const int bridgeOffset_;
     IContactHistorySetup *const owner_;  // the pair style or the fix wall/gran of this instance

@@ -6,8 +6,8 @@
 // The same for the pairs on the gap within LIGGGHTS' contact distance (a GapBlock).
 //
 // NoLanes: every pair goes to the model (linear/irreversible).
-// WillettLanes: cohesion willett/capillary. A bridged pair in contact pulls with -f_max (cached in
-// its history); only the step in which a contact may have begun (|gap| within 2 |v_n| dt, the
+// WillettLanes: cohesion willett/capillary. A bridged pair in contact pulls with -f_max (from its
+// radii and its type pair's constants, as the model computes it); only the step in which a contact may have begun (|gap| within 2 |v_n| dt, the
 // model's test) and a pair without a bridge yet (it forms here) need the model. On the gap, a
 // pair without a bridge has no force (the model's first test, done as the block is filled), and
 // a bridged one pulls with eq. 7; only the step in which it may have left contact (gap within
@@ -20,6 +20,7 @@
 
 #include "contact_interface.h"
 #include "fused/contact_block.h"
+#include "laws/willett.h"
 
 namespace Wetgran {
 
@@ -27,18 +28,20 @@ struct NoLanes {
     static const bool ENABLED = false;
     template <typename Model>
     void connect(const Model &) {}
-    WETGRAN_LANE void gather(ContactBlock &, int, const double *) const {}
+    WETGRAN_LANE void gather(ContactBlock &, int, const double *, int, int) const {}
     template <bool UPDATE_HISTORY, bool LIMIT_FORCE>
     void contacts(ContactBlock &, double) const {}
     WETGRAN_LANE bool bonded(const double *) const { return true; }
-    WETGRAN_LANE void gatherGap(GapBlock &, int, const double *) const {}
+    WETGRAN_LANE void gatherGap(GapBlock &, int, const double *, int, int) const {}
     void gap(GapBlock &, double, double) const {}
 };
 
 class WillettLanes {
 public:
     static const bool ENABLED = true;
-    WillettLanes() : bridgeOffset_(0), eventCorrection_(true), tangentialReduce_(false) {}
+    WillettLanes() : bridgeOffset_(0), eventCorrection_(true), tangentialReduce_(false), constants_(0), typeStride_(0)
+    {
+    }
 
     template <typename Model>
     void connect(const Model &willett)
@@ -46,13 +49,18 @@ public:
         bridgeOffset_ = willett.bridgeHistoryOffset();
         eventCorrection_ = willett.eventCorrection();
         tangentialReduce_ = willett.tangentialReduce();
+        constants_ = willett.pairConstants();
+        typeStride_ = willett.typeStride();
     }
 
-    // The bridge's flag and f_max, from the pair's history, as the block is filled.
-    WETGRAN_LANE void gather(ContactBlock &b, int p, const double *history) const
+    // The bridge's flag, from the pair's history, and what its f_max needs of the type pair, as
+    // the block is filled.
+    WETGRAN_LANE void gather(ContactBlock &b, int p, const double *history, int itype, int jtype) const
     {
+        const wetgran::laws::WillettPairConstants &k = constants_[itype * typeStride_ + jtype];
         b.bond[p] = history[bridgeOffset_];
-        b.bondForce[p] = history[bridgeOffset_ + 1];
+        b.bondGamma[p] = k.twoPiGamma;
+        b.bondCos[p] = k.cosTheta;
     }
 
     // The block's contacts in one loop, as linearContacts without cohesion: the normal lane, the
@@ -76,7 +84,8 @@ public:
             // (& and |, not && and ||: a branch in the loop keeps it from being vectorized.)
             const bool noEvent = !eventCorrection | (gap * gap > 4.0 * vn * vn * dt * dt);
             const bool lane = (b.bond[p] != 0.0) & noEvent;
-            const double fn = -b.bondForce[p];
+            const wetgran::laws::WillettPairConstants k = {b.bondGamma[p], b.bondCos[p], 0.0, 0.0, 0.0};
+            const double fn = -wetgran::laws::willettFmax(wetgran::laws::willettEffectiveRadius(b.radi[p], b.radj[p]), k);
             const double fx = fn * c.en0, fy = fn * c.en1, fz = fn * c.en2;
             c.fi0 = lane ? c.fi0 + fx : c.fi0;
             c.fi1 = lane ? c.fi1 + fy : c.fi1;
@@ -94,13 +103,15 @@ public:
     // would only clear its cohesion flag), and the fused loop does not gather it.
     WETGRAN_LANE bool bonded(const double *history) const { return history[bridgeOffset_] != 0.0; }
 
-    // A bridged pair on the gap, as the gap block is filled: its bridge's constants.
-    WETGRAN_LANE void gatherGap(GapBlock &g, int q, const double *history) const
+    // A bridged pair on the gap, as the gap block is filled: its type pair's constants.
+    WETGRAN_LANE void gatherGap(GapBlock &g, int q, const double *, int itype, int jtype) const
     {
-        const double *const h = &history[bridgeOffset_];
-        g.bondForce[q] = h[1];
-        g.bondInvLength[q] = h[2];
-        g.bondRange[q] = h[3];
+        const wetgran::laws::WillettPairConstants &k = constants_[itype * typeStride_ + jtype];
+        g.bondGamma[q] = k.twoPiGamma;
+        g.bondCos[q] = k.cosTheta;
+        g.bondVolume[q] = k.vb;
+        g.bondCbrtVolume[q] = k.cbrtVb;
+        g.bondThetaFactor[q] = k.thetaFactor;
     }
 
     // The bridges on the gap the lanes can do (g.byLane[q] = 1), as
@@ -112,6 +123,10 @@ public:
         const bool eventCorrection = eventCorrection_;
 #pragma GCC ivdep
         for (int q = 0; q < n; ++q) {
+            const wetgran::laws::WillettPairConstants k = {g.bondGamma[q], g.bondCos[q], g.bondVolume[q],
+                                                           g.bondCbrtVolume[q], g.bondThetaFactor[q]};
+            const wetgran::laws::WillettBridge bridge =
+                wetgran::laws::willettBridge(wetgran::laws::willettEffectiveRadius(g.radi[q], g.radj[q]), k);
             const double r = std::sqrt(g.rsq[q]);
             const double s = r - g.radsum[q];
             // The relative motion of a step: what the event test and the reach guard compare.
@@ -120,11 +135,11 @@ public:
             step2 += dv0 * dv0;
             step2 += dv1 * dv1;
             step2 += dv2 * dv2;
-            const double margin = reach * g.radsum[q] - g.bondRange[q];
+            const double margin = reach * g.radsum[q] - bridge.sCrit;
             const bool noEvent = !eventCorrection | (s * s > step2);
-            const bool lane = (s > 0.0) & !(s > g.bondRange[q]) & noEvent & (step2 <= margin * margin);
-            const double sh = s * g.bondInvLength[q];
-            const double fn = -g.bondForce[q] / (1.0 + sh * (1.05 + 2.5 * sh));
+            const bool lane = (s > 0.0) & !(s > bridge.sCrit) & noEvent & (step2 <= margin * margin);
+            const double sh = s * bridge.invLength;
+            const double fn = -bridge.fmax / (1.0 + sh * (1.05 + 2.5 * sh));
             const double rinv = 1.0 / r;
             const double fx = fn * (g.d0[q] * rinv), fy = fn * (g.d1[q] * rinv), fz = fn * (g.d2[q] * rinv);
             g.fi0[q] = 0.0 + fx;
@@ -143,6 +158,8 @@ private:
     int bridgeOffset_;
     bool eventCorrection_;
     bool tangentialReduce_;
+    const wetgran::laws::WillettPairConstants *constants_;  // the model's, per type pair
+    int typeStride_;
 };
 
 } // namespace Wetgran

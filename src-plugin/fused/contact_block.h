@@ -90,9 +90,10 @@ struct ContactBlock : PairGeometry<128> {
     double r[kSize], rinv[kSize], en0[kSize], en1[kSize], en2[kSize], vn[kSize], deltan[kSize];
     double cri[kSize], crj[kSize], wr1[kSize], wr2[kSize], wr3[kSize], vtr1[kSize], vtr2[kSize], vtr3[kSize];
     double Fn[kSize];
-    // For a cohesion model's lanes (cohesion_lanes.h): its bond's flag and constant touching
-    // force from the history, and which pairs the lanes did (1) or the model must do (0).
-    double bond[kSize], bondForce[kSize];
+    // For a cohesion model's lanes (cohesion_lanes.h): its bond's flag from the history, what
+    // its touching force needs of the type pair (Willett: 2 pi gamma, cos theta), and which pairs
+    // the lanes did (1) or the model must do (0).
+    double bond[kSize], bondGamma[kSize], bondCos[kSize];
     int byLane[kSize];
     // Where each pair goes back to (and PairGeometry's i, j).
     int itype[kSize], jtype[kSize];
@@ -260,12 +261,13 @@ void tangentialContacts(ContactBlock &b, double dt)
 }
 
 // The pairs on the gap (not touching, within LIGGGHTS' contact distance) that a cohesion model
-// may pull together: what the model reads of them, its bond's constants for a model's gap lanes
-// (cohesion_lanes.h), and the forces, kept until the block is applied in the list's order.
+// may pull together: what the model reads of them, what a model's gap lanes need for its bond's
+// constants (cohesion_lanes.h), and the forces, kept until the block is applied in the list's order.
 struct GapBlock : PairGeometry<ContactBlock::kSize> {
     int n;
-    // The bond's constants, from the contact history (Willett: f_max, 1/length, s_crit).
-    double bondForce[kSize], bondInvLength[kSize], bondRange[kSize];
+    // What the bond's constants need of the type pair (Willett: 2 pi gamma, cos theta, V_b,
+    // V_b^(1/3), 1 + theta/2; laws::WillettPairConstants).
+    double bondGamma[kSize], bondCos[kSize], bondVolume[kSize], bondCbrtVolume[kSize], bondThetaFactor[kSize];
     // Whether the pair has a force (the model's has_force_update), and whether the lanes did the
     // pair (1) or the model must (0).
     int hasForce[kSize], byLane[kSize];

@@ -606,7 +606,7 @@ void FusedLinearPair<Access>::gatherContact(const PassGrain &grain, int jj, int 
     b.flags[p] = flags;
     if (HAS_COHESION) {
         b.history[p] = history;
-        lanes_.gather(b, p, history);
+        lanes_.gather(b, p, history, grain.itype, jtype);
         b.itype[p] = grain.itype;
         b.jtype[p] = jtype;
         order_.entry[order_.n++] = p;
@@ -652,10 +652,11 @@ bool FusedLinearPair<Access>::gatherGapPair(const PassGrain &grain, int jj, int 
     if (flags) *flags = Lanes::ENABLED ? normalOnly | CONTACT_COHESION_MODEL : normalOnly;
     GapBlock &g = gap_;
     const int q = g.n;
-    lanes_.gatherGap(g, q, history);
+    const int jtype = c.type[j];
+    lanes_.gatherGap(g, q, history, grain.itype, jtype);
     g.putPair(q, grain.i, j, delta, rsq, grain.radi, radj, radsum, &c.v[3 * grain.i], &c.v[3 * j]);
     g.itype[q] = grain.itype;
-    g.jtype[q] = c.type[j];
+    g.jtype[q] = jtype;
     g.flags[q] = flags;
     g.history[q] = history;
     order_.entry[order_.n++] = ~q;

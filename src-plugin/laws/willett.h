@@ -5,9 +5,9 @@
 // same functions. Sign convention as LIGGGHTS' Fn: positive pushes the surfaces apart, so the
 // capillary force is negative. s = -delta is the gap between the surfaces (< 0 in contact).
 //
-// Everything that needs sqrt/cbrt/cos is computed once, when a bridge forms
-// (willettBridge), and cached per contact; willettForce is the hot path: two multiply-adds
-// and one division.
+// What needs cbrt/cos is computed once per type pair (willettPairConstants); a bridge's constants
+// follow from r_eff with a division and a square root (willettBridge); willettForce is the hot
+// path: two multiply-adds and one division.
 #ifndef WETGRAN_LAWS_WILLETT_H
 #define WETGRAN_LAWS_WILLETT_H
 
@@ -16,7 +16,7 @@
 namespace wetgran {
 namespace laws {
 
-// Per-contact constants of one bridge.
+// The constants of one bridge (of one pair of radii and types).
 struct WillettBridge {
     double fmax;       // 2 pi gamma r_eff cos(theta)  [N], force at contact
     double invLength;  // sqrt(r_eff / V_b)           [1/m], s_hat = s * invLength
@@ -33,23 +33,62 @@ inline double willettEffectiveRadiusWall(double ri)
     return 2.0 * ri;
 }
 
-// Rupture distance, eq. 8: r_eff (1 + theta/2) [ (V/r^3)^(1/3) + 0.1 (V/r^3)^(2/3) ],
-// theta in radians. Zero for V_b = 0.
-inline double willettRuptureDistance(double rEff, double vb, double theta)
+// What a bridge's constants depend on besides r_eff, for one type pair: computed once per run,
+// so that f_max, 1/length and s_crit can be derived from r_eff in the hot path with a division
+// and a square root (no cos, no cbrt), in willettBridge's order of operations: the same bits.
+struct WillettPairConstants {
+    double twoPiGamma;   // 2 pi gamma
+    double cosTheta;     // cos(theta)
+    double vb;           // V_b
+    double cbrtVb;       // V_b^(1/3)
+    double thetaFactor;  // 1 + theta/2
+};
+
+inline WillettPairConstants willettPairConstants(double vb, double gamma, double theta)
 {
-    const double x = std::cbrt(vb) / rEff;  // (V_b / r_eff^3)^(1/3)
-    return rEff * (1.0 + 0.5 * theta) * (x + 0.1 * x * x);
+    const WillettPairConstants k = {2.0 * M_PI * gamma, std::cos(theta), vb, std::cbrt(vb), 1.0 + 0.5 * theta};
+    return k;
 }
 
-// Constants of a bridge that forms between surfaces with effective radius rEff, liquid volume
-// vb > 0, surface tension gamma and contact angle theta (radians).
-inline WillettBridge willettBridge(double rEff, double vb, double gamma, double theta)
+// f_max = 2 pi gamma r_eff cos(theta), eq. 7 at contact.
+inline double willettFmax(double rEff, const WillettPairConstants &k)
+{
+    return k.twoPiGamma * rEff * k.cosTheta;
+}
+
+// 1/length = sqrt(r_eff / V_b): s_hat = s * 1/length.
+inline double willettInvLength(double rEff, const WillettPairConstants &k)
+{
+    return std::sqrt(rEff / k.vb);
+}
+
+// Rupture distance, eq. 8: r_eff (1 + theta/2) [ (V/r^3)^(1/3) + 0.1 (V/r^3)^(2/3) ],
+// theta in radians. Zero for V_b = 0.
+inline double willettRuptureDistance(double rEff, const WillettPairConstants &k)
+{
+    const double x = k.cbrtVb / rEff;  // (V_b / r_eff^3)^(1/3)
+    return rEff * k.thetaFactor * (x + 0.1 * x * x);
+}
+
+inline double willettRuptureDistance(double rEff, double vb, double theta)
+{
+    return willettRuptureDistance(rEff, willettPairConstants(vb, 0.0, theta));
+}
+
+// Constants of a bridge between surfaces with effective radius rEff, of a type pair with V_b > 0.
+inline WillettBridge willettBridge(double rEff, const WillettPairConstants &k)
 {
     WillettBridge b;
-    b.fmax = 2.0 * M_PI * gamma * rEff * std::cos(theta);
-    b.invLength = std::sqrt(rEff / vb);
-    b.sCrit = willettRuptureDistance(rEff, vb, theta);
+    b.fmax = willettFmax(rEff, k);
+    b.invLength = willettInvLength(rEff, k);
+    b.sCrit = willettRuptureDistance(rEff, k);
     return b;
+}
+
+// The same for liquid volume vb > 0, surface tension gamma and contact angle theta (radians).
+inline WillettBridge willettBridge(double rEff, double vb, double gamma, double theta)
+{
+    return willettBridge(rEff, willettPairConstants(vb, gamma, theta));
 }
 
 // The two branches of the law as functions of the gap s, each continued beyond its ends, for

@@ -213,14 +213,53 @@ TEST(ContactBlock, AForceAddedBetweenTheLanesReachesTheTotalAndCoulombsLimit)
     }
 }
 
-// What WillettLanes reads of the Willett model (its accessors), set by hand.
+// The paper's bridge: V_b = 42 nl, gamma = 0.02 N/m, theta = 20 degrees.
+const double kVb = 4.2e-11, kGamma = 0.02, kTheta = 20.0 * M_PI / 180.0;
+
+// What WillettLanes reads of the Willett model (its accessors), set by hand: one atom type, the
+// paper's bridge for the type pair (1, 1) (index 1 * 2 + 1).
 struct WillettSettings {
     int offset;
     bool correction, reduce;
+    std::vector<wetgran::laws::WillettPairConstants> table;
+    WillettSettings(int offset, bool correction, bool reduce)
+        : offset(offset), correction(correction), reduce(reduce),
+          table(4, wetgran::laws::willettPairConstants(kVb, kGamma, kTheta))
+    {
+    }
     int bridgeHistoryOffset() const { return offset; }
     bool eventCorrection() const { return correction; }
     bool tangentialReduce() const { return reduce; }
+    const wetgran::laws::WillettPairConstants *pairConstants() const { return &table[0]; }
+    int typeStride() const { return 2; }
 };
+
+// f_max of a pair of radii as the model computed it when bridges cached it in the history.
+double cachedFmax(double radi, double radj)
+{
+    return wetgran::laws::willettBridge(wetgran::laws::willettEffectiveRadius(radi, radj), kVb, kGamma, kTheta).fmax;
+}
+
+// A bridge's constants from its type pair's constants (what the model and the lanes compute each
+// step) are those of eqs. 7-8 as written out for one bridge, to the bit: the history used to cache
+// the latter, and trajectories must not change with the layout.
+TEST(WillettLanes, BridgeConstantsFromTheTypePairAreTheFormulasToTheBit)
+{
+    std::mt19937 rng(15485863u);
+    std::uniform_real_distribution<double> radius(0.5e-3, 2e-3), volume(1e-12, 1e-10), angle(0.0, 1.5);
+    for (int k = 0; k < 1000; ++k) {
+        const double radi = radius(rng), radj = radius(rng), vb = volume(rng), gamma = 0.01 + 0.05 * angle(rng);
+        const double theta = angle(rng);
+        const double rEff = 2.0 * radi * radj / (radi + radj);
+        const double x = std::cbrt(vb) / rEff;
+        const wetgran::laws::WillettBridge b =
+            wetgran::laws::willettBridge(rEff, wetgran::laws::willettPairConstants(vb, gamma, theta));
+        EXPECT_EQ(b.fmax, 2.0 * M_PI * gamma * rEff * std::cos(theta));
+        EXPECT_EQ(b.invLength, std::sqrt(rEff / vb));
+        EXPECT_EQ(b.sCrit, rEff * (1.0 + 0.5 * theta) * (x + 0.1 * x * x));
+        EXPECT_EQ(rEff, wetgran::laws::willettEffectiveRadius(radj, radi));  // either order of the pair
+    }
+}
 
 // The contacts' one loop with the bridges (WillettLanes::contacts) gives, bit for bit, what the
 // three passes give with the bridge's -f_max added by hand between them on the pairs the lanes
@@ -228,18 +267,18 @@ struct WillettSettings {
 // contact and byLane 0, for the model to redo.
 TEST(WillettLanes, BridgedPairsPullWithFmaxInTheContactLoopAndTheRestGoToTheModel)
 {
-    // History of each pair: [unused, bridge flag, f_max]; offset 1.
+    // History of each pair: [unused, bridge flag]; offset 1.
     const std::vector<Pair> pairs = contacts(48, 15485867u);
     static ContactBlock b;
     b.n = static_cast<int>(pairs.size());
-    std::vector<double> history(3 * b.n);
+    std::vector<double> history(2 * b.n);
     Wetgran::WillettLanes lanes;
-    lanes.connect(WillettSettings{1, true, true});
+    const WillettSettings settings(1, true, true);
+    lanes.connect(settings);
     for (int p = 0; p < b.n; ++p) {
         put(b, p, pairs[p]);
-        history[3 * p + 1] = p % 5 == 0 ? 0.0 : 1.0;  // one in five has no bridge yet
-        history[3 * p + 2] = 1e-4 * (1.0 + p);
-        lanes.gather(b, p, &history[3 * p]);
+        history[2 * p + 1] = p % 5 == 0 ? 0.0 : 1.0;  // one in five has no bridge yet
+        lanes.gather(b, p, &history[2 * p], 1, 1);
     }
     // One contact that may have begun in this step: overlap below 2 |v_n| dt.
     b.rsq[3] = std::pow(b.radsum[3] - 1e-9, 2);
@@ -256,7 +295,7 @@ TEST(WillettLanes, BridgedPairsPullWithFmaxInTheContactLoopAndTheRestGoToTheMode
         const bool event = !(gap * gap > 4.0 * passes.vn[p] * passes.vn[p] * kDt * kDt);
         expectLane[p] = p % 5 != 0 && !event;
         if (!expectLane[p]) continue;
-        const double fn = -history[3 * p + 2];
+        const double fn = -cachedFmax(passes.radi[p], passes.radj[p]);
         const double fx = fn * passes.en0[p], fy = fn * passes.en1[p], fz = fn * passes.en2[p];
         passes.fi0[p] += fx; passes.fi1[p] += fy; passes.fi2[p] += fz;
         passes.fj0[p] -= fx; passes.fj1[p] -= fy; passes.fj2[p] -= fz;
@@ -293,22 +332,21 @@ TEST(WillettLanes, GapBridgesPullWithEquation7AndEventsGoToTheModel)
     static GapBlock g;
     g.n = 0;
     const int n = 96;
-    std::vector<double> history(4 * n);
+    std::vector<double> history(n);
     std::vector<int> flags(n, 0);
     std::vector<wetgran::laws::WillettBridge> bridges(n);
     std::vector<int> slot(n, -1);
     Wetgran::WillettLanes lanes;
-    lanes.connect(WillettSettings{0, true, false});
+    const WillettSettings settings(0, true, false);
+    lanes.connect(settings);
     for (int p = 0; p < n; ++p) {
         const double radi = radius(rng), radj = radius(rng);
+        // The constants as the model computed them when bridges cached them in the history.
         const wetgran::laws::WillettBridge bridge = wetgran::laws::willettBridge(
-            wetgran::laws::willettEffectiveRadius(radi, radj), 4.2e-11, 0.02, 20.0 * M_PI / 180.0);
+            wetgran::laws::willettEffectiveRadius(radi, radj), kVb, kGamma, kTheta);
         bridges[p] = bridge;
-        double *h = &history[4 * p];
+        double *h = &history[p];
         h[0] = p % 7 == 0 ? 0.0 : 1.0;  // one in seven has no bridge
-        h[1] = bridge.fmax;
-        h[2] = bridge.invLength;
-        h[3] = bridge.sCrit;
         double dir[3] = {u(rng), u(rng), u(rng)};
         const double len = std::sqrt(dot(dir, dir));
         // Gaps from contact to past s_crit; one in eleven just off contact, moving out fast enough
@@ -319,7 +357,7 @@ TEST(WillettLanes, GapBridgesPullWithEquation7AndEventsGoToTheModel)
         const double speed = p % 11 == 0 ? 0.01 : p % 13 == 0 ? 0.5 * (margin + s) / dt / std::sqrt(3.0) : 0.05;
         const int q = g.n;
         if (!lanes.bonded(h)) continue;
-        lanes.gatherGap(g, q, h);
+        lanes.gatherGap(g, q, h, 1, 1);
         slot[p] = q;
         for (int k = 0; k < 3; ++k) {
             const double e = dir[k] / len;

@@ -81,10 +81,9 @@ TEST(SectorGeometry, GhostBandsAndFaceDistances)
 TEST(HistoryLayout, VectorsAmongScalars)
 {
     // hertz + tangential history + willett + rolling epsd2, as the pair style names them.
-    const std::vector<std::string> names = {"willettBridge", "willettFmax", "willettInvLength", "willettSCrit",
-                                            "shearx", "sheary", "shearz", "r_torquex_old", "r_torquey_old",
-                                            "r_torquez_old"};
-    EXPECT_EQ(Wetgran::vectorOffsets(names), (std::vector<int>{4, 7}));
+    const std::vector<std::string> names = {"willettBridge", "shearx", "sheary", "shearz", "r_torquex_old",
+                                            "r_torquey_old", "r_torquez_old"};
+    EXPECT_EQ(Wetgran::vectorOffsets(names), (std::vector<int>{1, 4}));
     // Numbered components, and rolling luding's torsion triple registered as x, y, y.
     const std::vector<std::string> more = {"contflag", "elastic_force_normal_0", "elastic_force_normal_1",
                                            "elastic_force_normal_2", "r_tor_torquex_old", "r_tor_torquey_old",

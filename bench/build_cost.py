@@ -5,7 +5,9 @@ Willett 42 nl, each resumed from the same restart file of its run in steady shea
 a settled packing), in interleaved rounds (the order rotated every round) on each number of
 ranks. Per round and number of ranks: each model's speed-up of build B over build A and Willett
 over dry with each; the medians over the rounds. Both builds must give the same trajectory when
-the change keeps the bits: the last particle dumps of A and B are compared byte for byte.
+the change keeps the bits: the last particle dumps of A and B are compared byte for byte. A
+change of the contact history's layout keeps the bits but not the restart files: --willett-b
+gives B its own file of the same state.
 
 Why a separate study: a change worth a few per cent is below the VM's spread between two runs
 (10-50%), so A and B run alternately on the same grains and only ratios within a round count.
@@ -61,8 +63,9 @@ def run_round(args, k, nprocs, restarts):
         inputs = getattr(args, "inputs_" + build)
         if inputs:
             model_vars["here"] = os.path.abspath(inputs)
-        row = neighlist_cost.timed_run(args, "{}_{}".format(build, model), model, model_vars, nprocs,
-                                       restarts[model], liggghts=getattr(args, build))
+        restart = restarts[(build, model)]
+        row = neighlist_cost.timed_run(args, "{}_{}".format(build, model), model, model_vars, nprocs, restart,
+                                       liggghts=getattr(args, build))
         row.update(build=build, round=k)
         done[(build, model)] = row
         print("round {} build {} {} on {} rank(s): {:.2f} s for {} steps ({:.3g} grain-steps/s)".format(
@@ -81,6 +84,9 @@ def main(argv=None):
     p.add_argument("--inputs-a", help="the decks of build A (an inputs/ directory, e.g. of a git worktree; "
                                        "default: this checkout's)")
     p.add_argument("--inputs-b", help="the decks of build B (default: this checkout's)")
+    p.add_argument("--willett-b",
+                   help="build B's restart file of --willett's state, for a B whose contact history has another "
+                        "layout (LIGGGHTS resumes only its own): the same step of a run of the same trajectory")
     p.add_argument("--core", type=int,
                    help="pin every run to this core (1 rank; with many short rounds, compare the "
                         "fastest runs: see bench/notes/build_cost_cohesion_blocks.md)")
@@ -99,8 +105,11 @@ def main(argv=None):
             p.error("no in.splitbottom in {}".format(inputs))
     started = time.time()
     os.makedirs(args.out, exist_ok=True)  # (its tables are written after the rounds: not lost then)
-    restarts = {model: os.path.abspath(path) if path else None
-                for model, path in (("dry", args.dry), ("willett", args.willett))}
+    if args.willett_b and not args.willett:
+        p.error("--willett-b goes with --willett")
+    paths = {("a", "dry"): args.dry, ("b", "dry"): args.dry, ("a", "willett"): args.willett,
+             ("b", "willett"): args.willett_b or args.willett}
+    restarts = {key: os.path.abspath(path) if path else None for key, path in paths.items()}
     rows = []
     for k in range(args.rounds):
         with benchmeta.paused(args.pause, args.pause_log):

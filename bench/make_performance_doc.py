@@ -238,6 +238,20 @@ STUDIES = [
      "Willett over dry where the bridges on the gap have grown by half (paper quarter, 2 ranks)",
      "build_cost_inner_budget_late_ratios.csv", None, None),
     ("inner_share_counts_late", "39e. The counts of 39b at t = 7.6 s", "inner_share_counts_late.csv", None, None),
+    ("build_cost_history4", "40. willett/capillary's contact history cut to its bridge's flag, the bridge's "
+     "constants computed from the radii each step (paper quarter's shear from rest, 2 ranks)",
+     "build_cost_history4_ratios.csv", None, None),
+    ("perf_phases_late_history7", "40a. The pair loop phase by phase late in the shear (t = 7.6 s), before "
+     "study 40: Willett waits on its contact history (paper quarter, 2 ranks, perf samples)",
+     "perf_phases_late_history7.csv", None, None),
+    ("build_cost_pad", "40b. What the history's length costs Willett: 3 unused values more a pair (paper "
+     "quarter's shear from rest, 2 ranks)", "build_cost_pad_ratios.csv", None, None),
+    ("tried_session40", "40c. Tried and not kept: huge pages, the history prefetched (paper quarter at "
+     "t = 7.6 s, 2 ranks)", "tried_session40.csv", None, None),
+    ("build_cost_history4_late", "40d. Study 40 late in the shear (t = 7.6 s), each build from its own run's "
+     "restart file of the same state (paper quarter, 2 ranks)", "build_cost_history4_late_ratios.csv", None, None),
+    ("build_cost_history4_late_more", "40e. Study 40d, 6 rounds more", "build_cost_history4_late_more_ratios.csv",
+     None, None),
 ]
 
 

@@ -115,7 +115,10 @@ public:
     {
         double *const h = &sidata.contact_history[bridgeOffset_];
         const bool formed = h[0] == 0.0;
-        if (formed && vb_[sidata.itype][sidata.jtype] <= 0.0) return;  // a dry pair forms no bridge
+        if (vb_[sidata.itype][sidata.jtype] <= 0.0) {  // a dry pair: no bridge (one made dry since goes)
+            h[0] = 0.0;
+            return;
+        }
         const wetgran::laws::WillettBridge bridge = bridgeOf(sidata);
         if (formed) formBridge(sidata, bridge, h);
         const double fn = wetgran::willettTouchingForce(sidata, bridge, formed, eventCorrection_, update->dt);
@@ -131,7 +134,8 @@ public:
     void surfacesClose(SurfacesCloseData &scdata, ForceData &i_forces, ForceData &j_forces)
     {
         double *const h = &scdata.contact_history[bridgeOffset_];
-        if (h[0] == 0.0) {
+        if (h[0] == 0.0 || vb_[scdata.itype][scdata.jtype] <= 0.0) {  // (a type pair made dry since)
+            h[0] = 0.0;
             if (scdata.contact_flags) *scdata.contact_flags &= ~CONTACT_COHESION_MODEL;
             return;
         }

@@ -7,12 +7,13 @@
 //
 // NoLanes: every pair goes to the model (linear/irreversible).
 // WillettLanes: cohesion willett/capillary. A bridged pair in contact pulls with -f_max (from its
-// radii and its type pair's constants, as the model computes it); only the step in which a contact may have begun (|gap| within 2 |v_n| dt, the
-// model's test) and a pair without a bridge yet (it forms here) need the model. On the gap, a
-// pair without a bridge has no force (the model's first test, done as the block is filled), and
-// a bridged one pulls with eq. 7; only the step in which it may have left contact (gap within
-// |v_i - v_j| dt) or passed s_crit (it ruptures), and a pair that moves too far in a step for
-// the contact distance (the model warns), need the model.
+// radii and its type pair's constants, as the model computes it); only the step in which a
+// contact may have begun (|gap| within 2 |v_n| dt, the model's test) and a pair without a bridge
+// yet (it forms here) need the model. On the gap, a pair without a bridge has no force (the
+// model's first test, done as the block is filled), and a bridged one pulls with eq. 7; only the
+// step in which it may have left contact (gap within |v_i - v_j| dt) or passed s_crit (it
+// ruptures), and a pair that moves too far in a step for the contact distance (the model warns),
+// need the model.
 #ifndef WETGRAN_FUSED_COHESION_LANES_H
 #define WETGRAN_FUSED_COHESION_LANES_H
 
@@ -83,7 +84,8 @@ public:
             const double vn = c.vn;
             // (& and |, not && and ||: a branch in the loop keeps it from being vectorized.)
             const bool noEvent = !eventCorrection | (gap * gap > 4.0 * vn * vn * dt * dt);
-            const bool lane = (b.bond[p] != 0.0) & noEvent;
+            // (A bridge of a type pair made dry since it formed, 2 pi gamma = 0, goes to the model.)
+            const bool lane = (b.bond[p] != 0.0) & (b.bondGamma[p] != 0.0) & noEvent;
             const wetgran::laws::WillettPairConstants k = {b.bondGamma[p], b.bondCos[p], 0.0, 0.0, 0.0};
             const double fn = -wetgran::laws::willettFmax(wetgran::laws::willettEffectiveRadius(b.radi[p], b.radj[p]), k);
             const double fx = fn * c.en0, fy = fn * c.en1, fz = fn * c.en2;

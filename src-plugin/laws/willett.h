@@ -6,8 +6,8 @@
 // capillary force is negative. s = -delta is the gap between the surfaces (< 0 in contact).
 //
 // What needs cbrt/cos is computed once per type pair (willettPairConstants); a bridge's constants
-// follow from r_eff with a division and a square root (willettBridge); willettForce is the hot
-// path: two multiply-adds and one division.
+// follow from r_eff with two divisions and a square root (willettBridge); willettForce is the
+// hot path: two multiply-adds and one division.
 #ifndef WETGRAN_LAWS_WILLETT_H
 #define WETGRAN_LAWS_WILLETT_H
 
@@ -34,7 +34,7 @@ inline double willettEffectiveRadiusWall(double ri)
 }
 
 // What a bridge's constants depend on besides r_eff, for one type pair: computed once per run,
-// so that f_max, 1/length and s_crit can be derived from r_eff in the hot path with a division
+// so that f_max, 1/length and s_crit can be derived from r_eff in the hot path with two divisions
 // and a square root (no cos, no cbrt), in willettBridge's order of operations: the same bits.
 struct WillettPairConstants {
     double twoPiGamma;   // 2 pi gamma

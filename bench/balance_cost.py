@@ -27,9 +27,6 @@ import shear_speed  # noqa: E402
 import splitbottom_runs  # noqa: E402
 
 
-restart_step = splitbottom_runs.restart_step  # (its home; bench/paper.py needs it too)
-
-
 def resume(liggghts, restart, scene, steps, zbalance, work, model="dry", model_vars=None, nprocs=2, dt_out=0.01):
     """The shear stage resumed from `restart` for about `steps` steps (to the next whole output
     interval of dt_out, 0.01 s), with a last window of output after the timed part; at the step of
@@ -37,7 +34,7 @@ def resume(liggghts, restart, scene, steps, zbalance, work, model="dry", model_v
     variables of the case, e.g. Vb) must be those of that run."""
     dt_frac = paper.step_fraction_of(os.path.dirname(restart))
     dt = shear_speed.deck_dt(dt_frac=dt_frac)
-    start = restart_step(restart)
+    start = splitbottom_runs.restart_step(restart)
     n_out = round(dt_out / dt)
     intervals = -(-(start + steps) // n_out)  # ceil
     variables = dict(scene=scene, model=model, resume=1, restart_file=restart, out=os.path.join(work, "out"),

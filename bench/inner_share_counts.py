@@ -25,6 +25,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "bench"))
 import balance_cost  # noqa: E402
 import benchmeta  # noqa: E402
+import paper  # noqa: E402
 
 COLUMNS = "f_bonded_list[1] f_bonded_list[2] f_bonded_list[3] f_bonded_list[4]"
 
@@ -84,7 +85,8 @@ def main(argv=None):
         work = os.path.join(os.path.abspath(args.work), "s{}_n{}".format(skin, steps))
         row = balance_cost.resume(os.path.abspath(args.liggghts), os.path.abspath(args.willett), args.scene,
                                   args.steps, "yes", work, model="willett", nprocs=args.nprocs,
-                                  model_vars=dict(Vb="42e-12", here=inputs, inner_skin_frac=skin, inner_steps=steps))
+                                  model_vars=dict(paper.BY_NAME["willett_42nl"].variables, here=inputs,
+                                                  inner_skin_frac=skin, inner_steps=steps))
         counts = first_loop_counts(open(os.path.join(work, "log.liggghts")).read())
         rows.append(dict(inner_skin_frac=float(skin), inner_steps=int(steps), steps=row["steps"], **counts))
         rows[-1]["steps_between_makings_per_rank"] = args.nprocs * row["steps"] / counts["inner_lists_made"]

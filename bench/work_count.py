@@ -34,7 +34,6 @@ import pandas as pd
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "bench"))
-import balance_cost  # noqa: E402
 import benchmeta  # noqa: E402
 import paper  # noqa: E402
 import shear_speed  # noqa: E402
@@ -89,7 +88,7 @@ def count(args, name, model, deck_vars, restart):
     out_file = os.path.join(work, "callgrind.out")
     dt_frac = paper.step_fraction_of(os.path.dirname(restart))
     dt = shear_speed.deck_dt(dt_frac=dt_frac)
-    start = balance_cost.restart_step(restart)
+    start = splitbottom_runs.restart_step(restart)
     n_out = round(DT_OUT / dt)
     intervals = -(-(start + args.steps) // n_out)  # ceil: the timed part ends on an output step
     model_vars = dict(paper.BY_NAME["willett_42nl"].variables, **deck_vars) if model == "willett" else {}

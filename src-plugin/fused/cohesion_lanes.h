@@ -33,7 +33,7 @@ struct NoLanes {
     template <bool UPDATE_HISTORY, bool LIMIT_FORCE>
     void contacts(ContactBlock &, double) const {}
     WETGRAN_LANE bool bonded(const double *) const { return true; }
-    WETGRAN_LANE void gatherGap(GapBlock &, int, const double *, int, int) const {}
+    WETGRAN_LANE void gatherGap(GapBlock &, int, int, int) const {}
     void gap(GapBlock &, double, double) const {}
 };
 
@@ -106,7 +106,7 @@ public:
     WETGRAN_LANE bool bonded(const double *history) const { return history[bridgeOffset_] != 0.0; }
 
     // A bridged pair on the gap, as the gap block is filled: its type pair's constants.
-    WETGRAN_LANE void gatherGap(GapBlock &g, int q, const double *, int itype, int jtype) const
+    WETGRAN_LANE void gatherGap(GapBlock &g, int q, int itype, int jtype) const
     {
         const wetgran::laws::WillettPairConstants &k = constants_[itype * typeStride_ + jtype];
         g.bondGamma[q] = k.twoPiGamma;

@@ -653,7 +653,7 @@ bool FusedLinearPair<Access>::gatherGapPair(const PassGrain &grain, int jj, int 
     GapBlock &g = gap_;
     const int q = g.n;
     const int jtype = c.type[j];
-    lanes_.gatherGap(g, q, history, grain.itype, jtype);
+    lanes_.gatherGap(g, q, grain.itype, jtype);
     g.putPair(q, grain.i, j, delta, rsq, grain.radi, radj, radsum, &c.v[3 * grain.i], &c.v[3 * j]);
     g.itype[q] = grain.itype;
     g.jtype[q] = jtype;

@@ -1,6 +1,6 @@
 """The benchmarks' parsers, on inputs made here: a perf report grouped per rank
 (bench/shear_speed.py), cachegrind's table of a run (bench/cache_sim.py), the time step of a
-restart file's header (bench/balance_cost.py), the
+restart file's header (bench/splitbottom_runs.py), the
 facts of a packing (bench/fill_step.py); the core-speed kernels (bench/core_memory.py) on tiny sizes."""
 import json
 import os
@@ -16,7 +16,6 @@ import run_cases  # noqa: F401  (puts the repository on sys.path)
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.join(ROOT, "bench"))
-import balance_cost  # noqa: E402
 import cache_sim  # noqa: E402
 import fill_step  # noqa: E402
 import inner_share_counts  # noqa: E402
@@ -64,11 +63,11 @@ def restart_header(step):
 def test_restart_file_step(tmp_path):
     path = tmp_path / "restart.0"
     path.write_bytes(restart_header(500000) + b"\0" * 64)
-    assert balance_cost.restart_step(str(path)) == 500000
+    assert splitbottom_runs.restart_step(str(path)) == 500000
     other = tmp_path / "not_a_restart"
     other.write_bytes(struct.pack("<ii", 0, 3) + b"ab\0" + b"\0" * 64)
     with pytest.raises(SystemExit):
-        balance_cost.restart_step(str(other))
+        splitbottom_runs.restart_step(str(other))
 
 
 def test_packing_facts():

@@ -357,7 +357,7 @@ TEST(WillettLanes, GapBridgesPullWithEquation7AndEventsGoToTheModel)
         const double speed = p % 11 == 0 ? 0.01 : p % 13 == 0 ? 0.5 * (margin + s) / dt / std::sqrt(3.0) : 0.05;
         const int q = g.n;
         if (!lanes.bonded(h)) continue;
-        lanes.gatherGap(g, q, h, 1, 1);
+        lanes.gatherGap(g, q, 1, 1);
         slot[p] = q;
         for (int k = 0; k < 3; ++k) {
             const double e = dir[k] / len;

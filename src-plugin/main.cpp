@@ -4,13 +4,19 @@
 // registered once LAMMPS exists: register_variants.h) and LIGGGHTS' generic contact model
 // rebuilt to know our models.
 //
-// One difference on purpose: stdout is line-buffered. The stock binary's stdout is fully
-// buffered when piped or redirected, and Error::one() calls MPI_Abort, which kills the process
-// before the buffer (holding the ERROR line) is written.
+// Two differences on purpose:
+// - stdout is line-buffered. The stock binary's stdout is fully buffered when piped or
+//   redirected, and Error::one() calls MPI_Abort, which kills the process before the buffer
+//   (holding the ERROR line) is written.
+// - LIGGGHTS' arrays are asked for transparent huge pages (startWithHugePages).
 #include <mpi.h>
+#include <unistd.h>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <fstream>
+#include <string>
 #include "lammps.h"
 #include "input.h"
 #include "signal_handling.h"
@@ -22,8 +28,31 @@
 #include "liquid/fix_liquid_migration.h"
 #include "neighlist/fix_neighlist_bonded.h"
 
+// The pair loop reads the neighbours' positions and adds to their forces in no order that 4 KiB
+// pages serve well; with transparent huge pages the same run is faster (doc/performance.md,
+// study 41). The kernel gives them on request (its default, `madvise`), and glibc's malloc
+// requests them only if GLIBC_TUNABLES holds glibc.malloc.hugetlb=1 when the process starts:
+// so the launcher starts itself once more with it, unless it is set already (by the user or by
+// that start), the kernel gives none, or WETGRAN_HUGEPAGES=0. If the exec fails, the run goes on
+// without. (Before MPI_Init: mpirun's environment is kept; the process keeps its pid.)
+static void startWithHugePages(char **argv)
+{
+    const char *wanted = std::getenv("WETGRAN_HUGEPAGES");
+    if (wanted && std::strcmp(wanted, "0") == 0) return;
+    const char *tunables = std::getenv("GLIBC_TUNABLES");
+    if (tunables && std::strstr(tunables, "glibc.malloc.hugetlb")) return;
+    std::ifstream mode("/sys/kernel/mm/transparent_hugepage/enabled");
+    std::string line;
+    if (!std::getline(mode, line) || line.find("[never]") != std::string::npos) return;
+    const std::string value =
+        tunables && *tunables ? std::string(tunables) + ":glibc.malloc.hugetlb=1" : "glibc.malloc.hugetlb=1";
+    if (setenv("GLIBC_TUNABLES", value.c_str(), 1) != 0) return;
+    execv("/proc/self/exe", argv);
+}
+
 int main(int argc, char **argv)
 {
+    startWithHugePages(argv);
     std::setvbuf(stdout, NULL, _IOLBF, 0);
     std::setvbuf(stderr, NULL, _IONBF, 0);
 

@@ -210,13 +210,34 @@ private:
     }
 
     void fusedPass(LAMMPS_NS::PairGran *pg, int eflag, int vflag);
+    // A pair on the gap: a bridge pulls along the line of centres, without torque (Willett's
+    // lanes and model), so only the forces are added unless the model gave a torque. Skipping the
+    // zeros changes no sum (x + 0.0 is x) and saves two rows of the scattered torque array.
     void applyGapPair(LAMMPS_NS::PairGran *pg, int q, int nlocal, int newtonPair, ForceData &iForces,
                       ForceData &jForces)
     {
-        if (!gap_.hasForce[q]) return;
-        gap_.forcesOf(q, iForces, jForces);
-        const double delta[3] = {gap_.d0[q], gap_.d1[q], gap_.d2[q]};
-        applyPair(pg, gap_.i[q], gap_.j[q], nlocal, newtonPair, delta, iForces, jForces);
+        const GapBlock &g = gap_;
+        if (!g.hasForce[q]) return;
+        const bool torque = (g.ti0[q] != 0.0) | (g.ti1[q] != 0.0) | (g.ti2[q] != 0.0) | (g.tj0[q] != 0.0)
+            | (g.tj1[q] != 0.0) | (g.tj2[q] != 0.0);
+        const double delta[3] = {g.d0[q], g.d1[q], g.d2[q]};
+        const int i = g.i[q], j = g.j[q];
+        if (torque || pg->evflag) {
+            g.forcesOf(q, iForces, jForces);
+            applyPair(pg, i, j, nlocal, newtonPair, delta, iForces, jForces);
+            return;
+        }
+        double *const f = forceRows_;
+        const double relaxI = pg->relax(i);
+        f[3 * i] += relaxI * g.fi0[q];
+        f[3 * i + 1] += relaxI * g.fi1[q];
+        f[3 * i + 2] += relaxI * g.fi2[q];
+        if (newtonPair || j < nlocal) {
+            const double relaxJ = pg->relax(j);
+            f[3 * j] += relaxJ * g.fj0[q];
+            f[3 * j + 1] += relaxJ * g.fj1[q];
+            f[3 * j + 2] += relaxJ * g.fj2[q];
+        }
     }
     void pairsOf(const PassGrain &grain, LAMMPS_NS::PairGran *pg, SurfacesIntersectData &sidata);
     void gatherContact(const PassGrain &grain, int jj, int j, const double *delta, double rsq, double radj,

@@ -233,12 +233,24 @@ bool FixNeighlistBonded::movedItsShare() const
 {
     const int nall = atom->nlocal + atom->nghost;
     if (static_cast<int>(innerX_.size()) != 3 * nall) return true;
+    if (nall == 0) return false;
     double **x = atom->x;
     const double *const trigger = &innerTrigger_[0];
+    const double *const x0 = &innerX_[0];
     int moved = 0;
+    // LAMMPS keeps x in one block (Memory::create: rows are pointers into it); read so, the loop
+    // has no dependent load per grain and runs in vector registers.
+    if (x[nall - 1] == x[0] + 3 * static_cast<long>(nall - 1)) {
+        const double *const xs = x[0];
+        for (int i = 0; i < nall; ++i) {
+            const double dx = xs[3 * i] - x0[3 * i], dy = xs[3 * i + 1] - x0[3 * i + 1],
+                         dz = xs[3 * i + 2] - x0[3 * i + 2];
+            moved |= dx * dx + dy * dy + dz * dz > trigger[i];
+        }
+        return moved != 0;
+    }
     for (int i = 0; i < nall; ++i) {
-        const double dx = x[i][0] - innerX_[3 * i], dy = x[i][1] - innerX_[3 * i + 1],
-                     dz = x[i][2] - innerX_[3 * i + 2];
+        const double dx = x[i][0] - x0[3 * i], dy = x[i][1] - x0[3 * i + 1], dz = x[i][2] - x0[3 * i + 2];
         moved |= dx * dx + dy * dy + dz * dz > trigger[i];
     }
     return moved != 0;

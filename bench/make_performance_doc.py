@@ -252,6 +252,13 @@ STUDIES = [
      "restart file of the same state (paper quarter, 2 ranks)", "build_cost_history4_late_ratios.csv", None, None),
     ("build_cost_history4_late_more", "40e. Study 40d, 6 rounds more", "build_cost_history4_late_more_ratios.csv",
      None, None),
+    ("build_cost_gap_forces_only", "41. A bridge on the gap adds no zero torques; the inner list's displacement "
+     "test reads the positions as one block (paper quarter at t = 7.6 s, 2 ranks)",
+     "build_cost_gap_forces_only_ratios.csv", None, None),
+    ("build_cost_hugepages", "41a. The launcher asks for transparent huge pages (paper quarter at t = 7.6 s, "
+     "2 ranks)", "build_cost_hugepages_ratios.csv", None, None),
+    ("tried_session41", "41b. Tried and not kept: the touching pairs first, the pairs sorted by kind "
+     "(paper quarter at t = 7.6 s, 2 ranks)", "tried_session41.csv", None, None),
 ]
 
 

@@ -239,7 +239,7 @@ bool FixNeighlistBonded::movedItsShare() const
     const double *const x0 = &innerX_[0];
     int moved = 0;
     // LAMMPS keeps x in one block (Memory::create: rows are pointers into it); read so, the loop
-    // has no dependent load per grain and runs in vector registers.
+    // has no dependent load per grain (study 41 in doc/performance.md).
     if (x[nall - 1] == x[0] + 3 * static_cast<long>(nall - 1)) {
         const double *const xs = x[0];
         for (int i = 0; i < nall; ++i) {

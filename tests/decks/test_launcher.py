@@ -2,7 +2,6 @@
 asked for transparent huge pages (GLIBC_TUNABLES=glibc.malloc.hugetlb=1), keeps a user's own
 tunables, and leaves them alone with WETGRAN_HUGEPAGES=0, on one rank and under mpirun. A deck
 prints the variable as LIGGGHTS sees it (`variable ... getenv`)."""
-import os
 import subprocess
 
 import pytest

@@ -189,21 +189,22 @@ private:
             && modify->n_fixes_style("insert/stream/predefined") == 0;
     }
 
+    // (torque NULL: the pair has none, and its zeros are not added.)
     static void addForces(double relax, double *f, double *torque, const ForceData &forces)
     {
-        for (int k = 0; k < 3; ++k) {
-            f[k] += relax * forces.delta_F[k];
-            torque[k] += relax * forces.delta_torque[k];
-        }
+        for (int k = 0; k < 3; ++k) f[k] += relax * forces.delta_F[k];
+        if (torque)
+            for (int k = 0; k < 3; ++k) torque[k] += relax * forces.delta_torque[k];
     }
 
     void applyPair(LAMMPS_NS::PairGran *pg, int i, int j, int nlocal, int newtonPair, const double *delta,
-                   const ForceData &iForces, const ForceData &jForces)
+                   const ForceData &iForces, const ForceData &jForces, bool withTorque = true)
     {
         double *const f = forceRows_;
         double *const torque = torqueRows_;
-        addForces(pg->relax(i), &f[3 * i], &torque[3 * i], iForces);
-        if (newtonPair || j < nlocal) addForces(pg->relax(j), &f[3 * j], &torque[3 * j], jForces);
+        addForces(pg->relax(i), &f[3 * i], withTorque ? &torque[3 * i] : NULL, iForces);
+        if (newtonPair || j < nlocal)
+            addForces(pg->relax(j), &f[3 * j], withTorque ? &torque[3 * j] : NULL, jForces);
         if (pg->evflag)
             pg->ev_tally_xyz(i, j, nlocal, newtonPair, 0.0, 0.0, iForces.delta_F[0], iForces.delta_F[1],
                              iForces.delta_F[2], delta[0], delta[1], delta[2]);
@@ -220,24 +221,9 @@ private:
         if (!g.hasForce[q]) return;
         const bool torque = (g.ti0[q] != 0.0) | (g.ti1[q] != 0.0) | (g.ti2[q] != 0.0) | (g.tj0[q] != 0.0)
             | (g.tj1[q] != 0.0) | (g.tj2[q] != 0.0);
+        g.forcesOf(q, iForces, jForces);
         const double delta[3] = {g.d0[q], g.d1[q], g.d2[q]};
-        const int i = g.i[q], j = g.j[q];
-        if (torque || pg->evflag) {
-            g.forcesOf(q, iForces, jForces);
-            applyPair(pg, i, j, nlocal, newtonPair, delta, iForces, jForces);
-            return;
-        }
-        double *const f = forceRows_;
-        const double relaxI = pg->relax(i);
-        f[3 * i] += relaxI * g.fi0[q];
-        f[3 * i + 1] += relaxI * g.fi1[q];
-        f[3 * i + 2] += relaxI * g.fi2[q];
-        if (newtonPair || j < nlocal) {
-            const double relaxJ = pg->relax(j);
-            f[3 * j] += relaxJ * g.fj0[q];
-            f[3 * j + 1] += relaxJ * g.fj1[q];
-            f[3 * j + 2] += relaxJ * g.fj2[q];
-        }
+        applyPair(pg, g.i[q], g.j[q], nlocal, newtonPair, delta, iForces, jForces, torque);
     }
     void pairsOf(const PassGrain &grain, LAMMPS_NS::PairGran *pg, SurfacesIntersectData &sidata);
     void gatherContact(const PassGrain &grain, int jj, int j, const double *delta, double rsq, double radj,

@@ -225,6 +225,21 @@ void FixNeighlistBonded::makeInner()
     innerMade_ += 1.0;
 }
 
+namespace {
+// Whether grain i at row(i), of n, is farther than sqrt(trigger[i]) from x0[3 i ...].
+template <typename Row>
+bool anyMoved(int n, Row row, const double *x0, const double *trigger)
+{
+    int moved = 0;
+    for (int i = 0; i < n; ++i) {
+        const double *const xi = row(i);
+        const double dx = xi[0] - x0[3 * i], dy = xi[1] - x0[3 * i + 1], dz = xi[2] - x0[3 * i + 2];
+        moved |= dx * dx + dy * dy + dz * dz > trigger[i];
+    }
+    return moved != 0;
+}
+} // namespace
+
 // Whether a grain of this rank's, owned or ghost, has moved its share of the inner skin since
 // the inner list was made (setShares). Each rank decides for its own list, without a collective
 // call (one more per step would make the ranks wait for each other once more per step). Between
@@ -235,26 +250,15 @@ bool FixNeighlistBonded::movedItsShare() const
     if (static_cast<int>(innerX_.size()) != 3 * nall) return true;
     if (nall == 0) return false;
     double **x = atom->x;
-    const double *const trigger = &innerTrigger_[0];
-    const double *const x0 = &innerX_[0];
-    int moved = 0;
     // LAMMPS keeps x in one block (Memory::create: rows are pointers into it); read so, the loop
     // has no dependent load per grain (study 41 in doc/performance.md).
     if (x[nall - 1] == x[0] + 3 * static_cast<long>(nall - 1)) {
         const double *const xs = x[0];
-        for (int i = 0; i < nall; ++i) {
-            const double dx = xs[3 * i] - x0[3 * i], dy = xs[3 * i + 1] - x0[3 * i + 1],
-                         dz = xs[3 * i + 2] - x0[3 * i + 2];
-            moved |= dx * dx + dy * dy + dz * dz > trigger[i];
-        }
-        return moved != 0;
+        return anyMoved(nall, [xs](int i) { return xs + 3 * i; }, &innerX_[0], &innerTrigger_[0]);
     }
-    for (int i = 0; i < nall; ++i) {
-        const double dx = x[i][0] - x0[3 * i], dy = x[i][1] - x0[3 * i + 1], dz = x[i][2] - x0[3 * i + 2];
-        moved |= dx * dx + dy * dy + dz * dz > trigger[i];
-    }
-    return moved != 0;
+    return anyMoved(nall, [x](int i) { return x[i]; }, &innerX_[0], &innerTrigger_[0]);
 }
+
 
 // Each grain's share of the inner skin, b: a pair is kept in the inner list within a gap of
 // b_i + b_j (beyond contact, or beyond the contact distance for a bonded pair), and the list is

@@ -34,7 +34,7 @@
 // request (its default, `madvise`), and glibc's malloc requests them only if GLIBC_TUNABLES holds glibc.malloc.hugetlb=1 when the process starts:
 // so the launcher starts itself once more with it, unless it is set already (by the user or by
 // that start), the kernel gives none, or WETGRAN_HUGEPAGES=0. If the exec fails, the run goes on
-// without. (Before MPI_Init: mpirun's environment is kept; the process keeps its pid.)
+// without. (Before MPI_Init: mpirun's environment is kept; the process keeps its pid and its name.)
 static void startWithHugePages(char **argv)
 {
     const char *wanted = std::getenv("WETGRAN_HUGEPAGES");
@@ -47,6 +47,14 @@ static void startWithHugePages(char **argv)
     const std::string value =
         tunables && *tunables ? std::string(tunables) + ":glibc.malloc.hugetlb=1" : "glibc.malloc.hugetlb=1";
     if (setenv("GLIBC_TUNABLES", value.c_str(), 1) != 0) return;
+    // The executable's own path, not /proc/self/exe: the kernel names the process after the file
+    // exec'd, and ps, top, pkill and perf would see "exe" instead of "liggghts".
+    char path[4096];
+    const ssize_t length = readlink("/proc/self/exe", path, sizeof(path) - 1);
+    if (length > 0) {
+        path[length] = '\0';
+        execv(path, argv);
+    }
     execv("/proc/self/exe", argv);
 }
 

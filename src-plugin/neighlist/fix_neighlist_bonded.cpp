@@ -42,23 +42,36 @@ inline bool allZero(const double *values, int n)
 } // namespace
 
 FixNeighlistBonded::FixNeighlistBonded(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), listed_(0.0), kept_(0.0), innerSkin_(0.0), innerSteps_(0.0), innerOf_(0), innerStep_(-1),
+    Fix(lmp, narg, arg), listed_(0.0), kept_(0.0), innerSkin_(0.0), innerSteps_(0.0), touchingFirst_(false),
+    innerOf_(0), innerStep_(-1),
     innerPairs_(0.0), innerMade_(0.0)
 {
-    const char *const usage = "fix ID all neighlist/bonded [inner_skin S [inner_steps N]]";
-    const bool withSkin = narg >= 5 && std::string(arg[3]) == "inner_skin";
-    const bool withSteps = narg == 7 && withSkin && std::string(arg[5]) == "inner_steps";
-    if (narg != 3 && !(narg == 5 && withSkin) && !withSteps)
-        error->all(FLERR, (std::string("fix neighlist/bonded: expected ") + usage).c_str());
-    if (withSkin) {
-        if (!wetgran::parseFiniteNumber(arg[4], innerSkin_) || !(innerSkin_ > 0.0))
-            error->all(FLERR, (std::string("fix neighlist/bonded: inner_skin must be a length > 0 and at most the "
-                                           "neighbour skin (got '") + arg[4] + "')").c_str());
-    }
-    if (withSteps) {
-        if (!wetgran::parseFiniteNumber(arg[6], innerSteps_) || !(innerSteps_ >= 0.0) || innerSteps_ > 1e9)
-            error->all(FLERR, (std::string("fix neighlist/bonded: inner_steps must be a number of steps from 0 "
-                                           "to 1e9 (got '") + arg[6] + "')").c_str());
+    const char *const usage = "fix ID all neighlist/bonded [inner_skin S [inner_steps N]] [touching_first yes|no]";
+    const std::string expected = std::string("fix neighlist/bonded: expected ") + usage;
+    bool withSkin = false, withSteps = false;
+    for (int k = 3; k < narg; k += 2) {
+        const std::string key = arg[k];
+        if (k + 1 >= narg) error->all(FLERR, expected.c_str());
+        const char *const value = arg[k + 1];
+        if (key == "inner_skin" && !withSkin && k == 3) {
+            withSkin = true;
+            if (!wetgran::parseFiniteNumber(value, innerSkin_) || !(innerSkin_ > 0.0))
+                error->all(FLERR, (std::string("fix neighlist/bonded: inner_skin must be a length > 0 and at most "
+                                               "the neighbour skin (got '") + value + "')").c_str());
+        } else if (key == "inner_steps" && withSkin && !withSteps && k == 5) {
+            withSteps = true;
+            if (!wetgran::parseFiniteNumber(value, innerSteps_) || !(innerSteps_ >= 0.0) || innerSteps_ > 1e9)
+                error->all(FLERR, (std::string("fix neighlist/bonded: inner_steps must be a number of steps from "
+                                               "0 to 1e9 (got '") + value + "')").c_str());
+        } else if (key == "touching_first" && k + 2 == narg) {
+            const std::string choice = value;
+            if (choice != "yes" && choice != "no")
+                error->all(FLERR, (std::string("fix neighlist/bonded: touching_first must be yes or no (got '")
+                                   + value + "')").c_str());
+            touchingFirst_ = choice == "yes";
+        } else {
+            error->all(FLERR, expected.c_str());
+        }
     }
     if (igroup != 0)
         error->all(FLERR, "fix neighlist/bonded: the group must be all (it cuts the pair style's one list)");
@@ -131,6 +144,19 @@ NeighList *FixNeighlistBonded::historyOf(NeighList *list)
     return history;
 }
 
+// A pair that trim() puts after the grain's contacts (touching_first), kept aside until then.
+void FixNeighlistBonded::keepForLater(int m, int neighbour, int flag, const double *values, int dnum)
+{
+    if (static_cast<int>(laterNeighbours_.size()) <= m) {
+        laterNeighbours_.resize(2 * m + 16);
+        laterFlags_.resize(2 * m + 16);
+        laterValues_.resize((2 * m + 16) * static_cast<size_t>(dnum));
+    }
+    laterNeighbours_[m] = neighbour;
+    laterFlags_[m] = flag;
+    std::copy(values, values + dnum, &laterValues_[m * static_cast<size_t>(dnum)]);
+}
+
 // After each build (neighbor->ago == 0: the list is cut in place, and between builds LIGGGHTS
 // reuses it): keeps a pair if it lies within the dry list's r_i + r_j + skin or if any of its
 // history values is set (a bond, its cached constants, a tangential spring). Not the contact
@@ -141,6 +167,13 @@ NeighList *FixNeighlistBonded::historyOf(NeighList *list)
 // build: the integrators reset it after their setup build. A setup without a build (run ...
 // pre no) right after a run whose last step built the list cuts it again, at the build's
 // positions (nothing has moved since): still safe.
+//
+// touching_first yes: each grain's pairs in contact at the build first, then the others, each
+// kind in LIGGGHTS' order. The pair loop then meets a grain's contacts in one run and its pairs
+// on the gap in another, a branch it predicts, where in LIGGGHTS' order the two kinds alternate in
+// no pattern (one pair in five is on the gap in the paper's shear). Contacts begin and end
+// between builds, so the partition is a build's, not the step's; the forces are the same, a
+// grain's sum is of the same terms in another order (doc/fix_neighlist_bonded.md).
 void FixNeighlistBonded::trim()
 {
     if (neighbor->ago != 0) return;
@@ -159,18 +192,28 @@ void FixNeighlistBonded::trim()
         double *const values = history->firstdouble[i];
         const int n = list->numneigh[i];
         const double xi = x[i][0], yi = x[i][1], zi = x[i][2], ri = radius[i] + skin;
-        int k = 0;
+        int k = 0, later = 0;
         for (int jj = 0; jj < n; ++jj) {
             const int j = neighbours[jj] & NEIGHMASK;
             const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
+            const double rsq = dx * dx + dy * dy + dz * dz;
             const double reach = ri + radius[j];
-            if (dx * dx + dy * dy + dz * dz > reach * reach && allZero(values + jj * dnum, dnum)) continue;
+            if (rsq > reach * reach && allZero(values + jj * dnum, dnum)) continue;
+            if (touchingFirst_ && !(rsq < (radius[i] + radius[j]) * (radius[i] + radius[j]))) {
+                keepForLater(later++, neighbours[jj], flags[jj], values + jj * dnum, dnum);
+                continue;
+            }
             if (k != jj) {
                 neighbours[k] = neighbours[jj];
                 flags[k] = flags[jj];
                 std::copy(values + jj * dnum, values + (jj + 1) * dnum, values + k * dnum);
             }
             ++k;
+        }
+        for (int m = 0; m < later; ++m, ++k) {
+            neighbours[k] = laterNeighbours_[m];
+            flags[k] = laterFlags_[m];
+            std::copy(&laterValues_[m * dnum], &laterValues_[(m + 1) * dnum], values + k * dnum);
         }
         list->numneigh[i] = k;
         listed += n;

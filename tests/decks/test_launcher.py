@@ -2,6 +2,7 @@
 asked for transparent huge pages (GLIBC_TUNABLES=glibc.malloc.hugetlb=1), keeps a user's own
 tunables, and leaves them alone with WETGRAN_HUGEPAGES=0, on one rank and under mpirun. A deck
 prints the variable as LIGGGHTS sees it (`variable ... getenv`)."""
+import os
 import subprocess
 
 import pytest
@@ -53,3 +54,32 @@ def test_a_users_tunables_are_kept(liggghts, tmp_path):
 
 def test_wetgran_hugepages_0_leaves_the_environment_alone(liggghts, tmp_path):
     assert tunables_seen(liggghts, tmp_path, WETGRAN_HUGEPAGES="0") == [""]
+
+
+@needs_thp
+def test_the_process_keeps_its_name(liggghts, tmp_path):
+    # The kernel names a process after the file it exec'd: through /proc/self/exe that was
+    # "exe", which ps, top, pkill and perf showed instead of the executable's name.
+    deck = tmp_path / "in.wait"
+    deck.write_text('print "ready"\nshell sleep 1\n')
+    env = mpi_env()
+    env.pop("GLIBC_TUNABLES", None)
+    env.pop("WETGRAN_HUGEPAGES", None)
+    proc = subprocess.Popen([liggghts, "-in", str(deck), "-log", "none"], cwd=str(tmp_path), env=env,
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
+    try:
+        output = []
+        for line in proc.stdout:
+            output.append(line)
+            if line.strip() == "ready":
+                break
+        with open("/proc/{}/comm".format(proc.pid)) as f:
+            name = f.read().strip()
+        with open("/proc/{}/environ".format(proc.pid), "rb") as f:
+            environment = f.read().split(b"\0")
+        rest, _ = proc.communicate(timeout=60)
+    finally:
+        proc.kill()
+    assert proc.returncode == 0, "".join(output) + rest
+    assert HUGE.encode() in [v.split(b"=", 1)[1] for v in environment if v.startswith(b"GLIBC_TUNABLES=")]
+    assert name == os.path.basename(os.path.realpath(liggghts))[:15]

@@ -14,6 +14,7 @@ import run_cases
 from test_splitbottom import run_splitbottom
 
 DECK = os.path.join(run_cases.HERE, "in.neighlist_bonded")
+PLAIN_FIX = '"fix trim all neighlist/bonded touching_first ${touching_first}"'
 
 
 def _run(liggghts, workdir, nprocs=1, **variables):
@@ -89,6 +90,27 @@ def test_inner_list_same_trajectory_on_two_ranks(liggghts, tmp_path):
         assert a.read() == b.read()
 
 
+def test_touching_first_reorders_the_sums_only(liggghts, tmp_path):
+    """touching_first yes: LIGGGHTS' own loop over the reordered list and the fused loop adding in
+    the list's order give the same bits (the fix, not the loop, chose the order); against the
+    list in LIGGGHTS' order the same pairs are kept and the grains differ by rounding only: the
+    bytes differ (the order did change), the positions agree to 1e-9 m after 4,000 steps."""
+    common = dict(trim=1, fused=1, steps=6000, inner_skin_frac=0.1, inner_steps=100)
+    _, liggghts_loop = _run(liggghts, tmp_path / "liggghts", touching_first="yes", loop=0, **common)
+    _, fused_in_order = _run(liggghts, tmp_path / "ordered", touching_first="yes", order=1, **common)
+    with open(liggghts_loop) as a, open(fused_in_order) as b:
+        assert a.read() == b.read()
+    _, grouped = _run(liggghts, tmp_path / "grouped", touching_first="yes", **common)
+    _, as_built = _run(liggghts, tmp_path / "as_built", touching_first="no", **common)
+    with open(grouped) as a, open(as_built) as b:
+        assert a.read() != b.read()
+    first, second = _last_snapshot(grouped), _last_snapshot(as_built)
+    assert np.array_equal(first[:, 0], second[:, 0])
+    apart = np.abs(first[:, 1:4] - second[:, 1:4]).max(axis=1)
+    assert apart.max() < 1e-12 and np.count_nonzero(apart) > 50, (apart.max(), np.count_nonzero(apart))
+    assert np.array_equal(_thermo_pairs(grouped)[1][:1], _thermo_pairs(as_built)[1][:1])
+
+
 @pytest.mark.parametrize("inner_steps", [0, 150])
 def test_inner_list_follows_the_ghosts(liggghts, tmp_path, inner_steps):
     """inputs/verify/in.inner_list_ghosts: a grain at rest on rank 0 and one coming at it from rank
@@ -146,7 +168,9 @@ def test_keeps_dry_reach_and_pairs_with_history(liggghts, tmp_path):
 @pytest.mark.parametrize("deck,message", [
     ("cohesion sjkr", "cohesion model must be willett/capillary or linear/irreversible"),
     ("group", "the group must be all"),
-    ("argument", "expected fix ID all neighlist/bonded [inner_skin S [inner_steps N]]"),
+    ("argument", "expected fix ID all neighlist/bonded [inner_skin S [inner_steps N]] [touching_first yes|no]"),
+    ("touching_first", "touching_first must be yes or no (got 'maybe')"),
+    ("keyword order", "expected fix ID all neighlist/bonded [inner_skin S [inner_steps N]] [touching_first yes|no]"),
     ("inner_skin 0", "inner_skin must be a length > 0 and at most the neighbour skin (got '0')"),
     ("inner_steps -1", "inner_steps must be a number of steps from 0 to 1e9 (got '-1')"),
     ("inner_skin thick", "inner_skin (0.00025) must be > 0 and at most the neighbour skin (0.0002)"),
@@ -163,12 +187,17 @@ def test_refuses(liggghts, tmp_path, deck, message):
         text = text.replace("fix trim all neighlist/bonded", "fix trim walls neighlist/bonded")
     elif deck == "argument":
         variables = {"trim": 1}
-        text = text.replace('"fix trim all neighlist/bonded"', '"fix trim all neighlist/bonded 0.001"')
+        text = text.replace(PLAIN_FIX, '"fix trim all neighlist/bonded 0.001"')
+    elif deck == "touching_first":
+        variables = {"trim": 1, "touching_first": "maybe"}
+    elif deck == "keyword order":  # touching_first before inner_skin
+        variables = {"trim": 1}
+        text = text.replace(PLAIN_FIX, '"fix trim all neighlist/bonded touching_first yes inner_skin 1e-5"')
     elif deck == "inner_steps -1":
         variables = {"trim": 1, "fused": 1, "inner_skin_frac": 0.1, "inner_steps": -1}
     elif deck == "inner_skin 0":
         variables = {"trim": 1, "fused": 1}
-        text = text.replace('"fix trim all neighlist/bonded"', '"fix trim all neighlist/bonded inner_skin 0"')
+        text = text.replace(PLAIN_FIX, '"fix trim all neighlist/bonded inner_skin 0"')
     else:
         variables = {"trim": 1, "fused": 1, "inner_skin_frac": 0.5}  # skin 0.4 r
     altered = tmp_path / "in.altered"

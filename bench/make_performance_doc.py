@@ -259,6 +259,16 @@ STUDIES = [
      "2 ranks)", "build_cost_hugepages_ratios.csv", None, None),
     ("tried_session41", "41b. Tried and not kept: the touching pairs first, the pairs sorted by kind "
      "(paper quarter at t = 7.6 s, 2 ranks)", "tried_session41.csv", None, None),
+    ("build_cost_touching_first_at_build", "42. fix neighlist/bonded puts each grain's contacts first in its row at "
+     "every build (touching_first; paper quarter at t = 7.6 s, 2 ranks)", "build_cost_touching_first_at_build_ratios.csv",
+     None, None),
+    ("perf_phases_late_s42", "42a. The pair loop phase by phase late in the shear (t = 7.6 s), before study 42 "
+     "(paper quarter, 2 ranks, perf samples)", "perf_phases_late_s42.csv", None, None),
+    ("tried_session42", "42b. Tried and not kept: a sweep by kind within each grain, bonded pairs second, "
+     "LIGGGHTS' skin 0.6 r_max (paper quarter at t = 7.6 s, 2 ranks)", "tried_session42.csv", None, None),
+    ("same_physics_paper_willett_touching_first", "42c. Study 42 at the paper's scale: Willett 42 nl with "
+     "touching_first against LIGGGHTS' order on the same packing, judged by three seeds' scatter",
+     "same_physics_paper_willett_touching_first.csv", None, None),
 ]
 
 

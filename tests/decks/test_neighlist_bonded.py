@@ -211,3 +211,9 @@ def test_the_deck_refuses_negative_inner_steps(liggghts, tmp_path):
     """inputs/models/willett.in stops on inner_steps < 0 with its name, before the fix sees it."""
     output = run_splitbottom(liggghts, tmp_path, check=False, scene="tiny", model="willett", inner_steps=-5)
     assert "bad_input: inner_steps (fix neighlist/bonded inner_steps, a number of steps) must be >= 0" in output
+
+
+def test_the_deck_refuses_a_bad_touching_first(liggghts, tmp_path):
+    """inputs/models/willett.in stops on touching_first other than 0 or 1 with its name."""
+    output = run_splitbottom(liggghts, tmp_path, check=False, scene="tiny", model="willett", touching_first=2)
+    assert "bad_input: touching_first (fix neighlist/bonded touching_first) must be 0 or 1" in output

@@ -94,7 +94,9 @@ def test_touching_first_reorders_the_sums_only(liggghts, tmp_path):
     """touching_first yes: LIGGGHTS' own loop over the reordered list and the fused loop adding in
     the list's order give the same bits (the fix, not the loop, chose the order); against the
     list in LIGGGHTS' order the same pairs are kept and the grains differ by rounding only: the
-    bytes differ (the order did change), the positions agree to 1e-9 m after 4,000 steps."""
+    bytes differ (the order did change), the positions agree to 1e-12 m after 6,000 steps (a pair
+    dropped from the end of each row, a fault made on purpose, moves grains by microns; 2,000 steps
+    later rounding alone has grown to 1e-8 m in this pour)."""
     common = dict(trim=1, fused=1, steps=6000, inner_skin_frac=0.1, inner_steps=100)
     _, liggghts_loop = _run(liggghts, tmp_path / "liggghts", touching_first="yes", loop=0, **common)
     _, fused_in_order = _run(liggghts, tmp_path / "ordered", touching_first="yes", order=1, **common)

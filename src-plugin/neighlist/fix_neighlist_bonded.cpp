@@ -144,19 +144,6 @@ NeighList *FixNeighlistBonded::historyOf(NeighList *list)
     return history;
 }
 
-// A pair that trim() puts after the grain's contacts (touching_first), kept aside until then.
-void FixNeighlistBonded::keepForLater(int m, int neighbour, int flag, const double *values, int dnum)
-{
-    if (static_cast<int>(laterNeighbours_.size()) <= m) {
-        laterNeighbours_.resize(2 * m + 16);
-        laterFlags_.resize(2 * m + 16);
-        laterValues_.resize((2 * m + 16) * static_cast<size_t>(dnum));
-    }
-    laterNeighbours_[m] = neighbour;
-    laterFlags_[m] = flag;
-    std::copy(values, values + dnum, &laterValues_[m * static_cast<size_t>(dnum)]);
-}
-
 // After each build (neighbor->ago == 0: the list is cut in place, and between builds LIGGGHTS
 // reuses it): keeps a pair if it lies within the dry list's r_i + r_j + skin or if any of its
 // history values is set (a bond, its cached constants, a tangential spring). Not the contact
@@ -192,29 +179,34 @@ void FixNeighlistBonded::trim()
         double *const values = history->firstdouble[i];
         const int n = list->numneigh[i];
         const double xi = x[i][0], yi = x[i][1], zi = x[i][2], ri = radius[i] + skin;
-        int k = 0, later = 0;
+        // Pair jj's neighbour index, contact flag and history values into place k (k <= jj).
+        const auto place = [&](int k, int neighbour, int flag, const double *from) {
+            neighbours[k] = neighbour;
+            flags[k] = flag;
+            std::copy(from, from + dnum, values + k * dnum);
+        };
+        laterNeighbours_.clear();
+        laterFlags_.clear();
+        laterValues_.clear();
+        int k = 0;
         for (int jj = 0; jj < n; ++jj) {
             const int j = neighbours[jj] & NEIGHMASK;
             const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
             const double rsq = dx * dx + dy * dy + dz * dz;
-            const double reach = ri + radius[j];
-            if (rsq > reach * reach && allZero(values + jj * dnum, dnum)) continue;
-            if (touchingFirst_ && !(rsq < (radius[i] + radius[j]) * (radius[i] + radius[j]))) {
-                keepForLater(later++, neighbours[jj], flags[jj], values + jj * dnum, dnum);
+            const double reach = ri + radius[j], radsum = radius[i] + radius[j];
+            const double *const pairValues = values + jj * dnum;
+            if (rsq > reach * reach && allZero(pairValues, dnum)) continue;
+            if (touchingFirst_ && !(rsq < radsum * radsum)) {  // after the grain's contacts
+                laterNeighbours_.push_back(neighbours[jj]);
+                laterFlags_.push_back(flags[jj]);
+                laterValues_.insert(laterValues_.end(), pairValues, pairValues + dnum);
                 continue;
             }
-            if (k != jj) {
-                neighbours[k] = neighbours[jj];
-                flags[k] = flags[jj];
-                std::copy(values + jj * dnum, values + (jj + 1) * dnum, values + k * dnum);
-            }
+            if (k != jj) place(k, neighbours[jj], flags[jj], pairValues);
             ++k;
         }
-        for (int m = 0; m < later; ++m, ++k) {
-            neighbours[k] = laterNeighbours_[m];
-            flags[k] = laterFlags_[m];
-            std::copy(&laterValues_[m * dnum], &laterValues_[(m + 1) * dnum], values + k * dnum);
-        }
+        for (size_t m = 0; m < laterNeighbours_.size(); ++m, ++k)
+            place(k, laterNeighbours_[m], laterFlags_[m], &laterValues_[m * dnum]);
         list->numneigh[i] = k;
         listed += n;
         kept += k;
@@ -301,7 +293,6 @@ bool FixNeighlistBonded::movedItsShare() const
     }
     return anyMoved(nall, [x](int i) { return x[i]; }, &innerX_[0], &innerTrigger_[0]);
 }
-
 
 // Each grain's share of the inner skin, b: a pair is kept in the inner list within a gap of
 // b_i + b_j (beyond contact, or beyond the contact distance for a bonded pair), and the list is

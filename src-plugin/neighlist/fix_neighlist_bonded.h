@@ -63,7 +63,6 @@ public:
 private:
     NeighList *historyOf(NeighList *list);
     void trim();
-    void keepForLater(int m, int neighbour, int flag, const double *values, int dnum);
     void makeInner();
     bool movedItsShare() const;
     void setShares(int nall);
@@ -72,7 +71,7 @@ private:
     double innerSkin_;      // 0: no inner list
     double innerSteps_;     // inner_steps: a fast grain's share of the skin, in steps of its travel (0: S/2)
     bool touchingFirst_;    // touching_first yes: each grain's touching pairs first in its row (trim)
-    std::vector<int> laterNeighbours_, laterFlags_;  // trim's rows of the pairs that go after them
+    std::vector<int> laterNeighbours_, laterFlags_;  // trim: a grain's pairs that go after its contacts
     std::vector<double> laterValues_;
     InnerList inner_;
     const NeighList *innerOf_;

@@ -43,8 +43,10 @@ from postproc import cli, liquid, report  # noqa: E402
 import paper_report  # noqa: E402
 import splitbottom_runs  # noqa: E402
 
-# primes above 10000 (the 1, 10 and 11 millionth) and none of the templates' seeds in fill.in
-SEEDS = (15485863, 179424673, 198491317)
+# primes above 10000 (the 1, 10, 11, 12, 13 and 14 millionth) and none of the templates' seeds in
+# fill.in (15485867 and the 2-9 millionth); a series takes the first --seeds of them
+# (3 by default; more widen the seed-to-seed scatter that bench/same_physics.py judges by)
+SEEDS = (15485863, 179424673, 198491317, 217645177, 236887691, 256203161)
 
 
 class Case:
@@ -278,7 +280,8 @@ def parse(argv=None):
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--scene", choices=["tiny", "demo", "paper"], default="demo")
     p.add_argument("--cases", default="all", help="comma-separated case names (see --list), or all")
-    p.add_argument("--seeds", type=int, default=3, help="number of seeds (1-{})".format(len(SEEDS)))
+    p.add_argument("--seeds", type=int, default=3,
+                   help="number of seeds, the first of SEEDS (1-{}; default 3)".format(len(SEEDS)))
     p.add_argument("--np", type=int, default=2, help="MPI ranks per run")
     p.add_argument("--parallel", type=int, default=1,
                    help="runs at once, each on --np ranks (default 1); the seeds are shared out, a seed's "

@@ -5,7 +5,9 @@ after the change, from the same settled packings), observable by observable: R_c
 H/2, 3H/4, mu_m and c. For each, the mean paired difference (candidate - reference, seed by
 seed) against the seed-to-seed scatter of the reference (standard deviation over its seeds), and
 in units of its own standard error (z); chance alone puts about one observable in five outside
-one sigma with 3 seeds, and |z| > 2 in one in twenty. Also the
+one sigma with 3 seeds. p_chance: how often chance alone gives that |z| or more, by Student's t,
+as the sigma is itself estimated from a few seeds (yardstick_seeds); the last line says how often
+the smallest p of all observables is that small by chance. Also the
 shear stage's wall time, paired, for the speed-up. With one seed in both (the paper scene),
 --scatter-from names a series of several seeds whose scatter judges the single difference; with
 one seed in the reference and several in the candidate (and no --scatter-from), the candidate's
@@ -25,6 +27,7 @@ import time
 
 import numpy as np
 import pandas as pd
+from scipy import stats
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, ROOT)
@@ -52,25 +55,41 @@ def seed_scatter(series, case):
     return {key: float(np.std([r[key] for r in runs], ddof=1)) for key in runs[0]}
 
 
-def one_seed_verdict(difference, scatter):
-    """One seed's difference against a seed-to-seed scatter: the difference of two independent
-    realizations has a standard deviation of sqrt(2) times that scatter."""
+def seed_count(series, case):
+    """How many seeds of `case` a series holds (the yardstick's sample size)."""
+    return len(paper_report.load(series).get(case, []))
+
+
+def chance(z, dof):
+    """The chance of a |z| as large or larger from chance alone, two-sided, when the sigma that z
+    is in units of was estimated from dof + 1 seeds: Student's t with dof degrees of freedom
+    (with 3 seeds, |z| = 3 happens one time in ten, not one in 370 as for a known sigma)."""
+    if not dof or dof < 1 or not z == z:
+        return np.nan
+    return float(2.0 * stats.t.sf(abs(z), dof))
+
+
+def one_seed_verdict(difference, scatter, seeds=None):
+    """One seed's difference against a seed-to-seed scatter (of `seeds` seeds, if known): the
+    difference of two independent realizations has a standard deviation of sqrt(2) times that
+    scatter."""
+    z = difference / (np.sqrt(2) * scatter) if scatter > 0 else np.nan
     return dict(mean_difference=difference, seed_scatter=scatter,
                 within_scatter=bool(abs(difference) <= scatter) if scatter == scatter else np.nan,
-                z=difference / (np.sqrt(2) * scatter) if scatter > 0 else np.nan)
+                z=z, yardstick_seeds=seeds if seeds else np.nan, p_chance=chance(z, seeds - 1 if seeds else None))
 
 
-def compare_one_seed(case, seed, ref, cand, yardstick):
+def compare_one_seed(case, seed, ref, cand, yardstick, yardstick_seeds=None):
     """One seed in both series: the difference is one realization of chance (or of the change);
     it is judged against the seed-to-seed scatter of another series (`yardstick`, e.g. the
-    3-seed demo series of the same case), by one_seed_verdict."""
+    3-seed demo series of the same case, of `yardstick_seeds` seeds), by one_seed_verdict."""
     rows = []
     for key in ref:
         row = {"case": case, "observable": key, "seeds": 1, "reference_mean": ref[key], "candidate_mean": cand[key]}
         if key == "shear_loop_s":
             row["speed_up"] = ref[key] / cand[key]
         else:
-            row.update(one_seed_verdict(cand[key] - ref[key], yardstick.get(key, np.nan)))
+            row.update(one_seed_verdict(cand[key] - ref[key], yardstick.get(key, np.nan), yardstick_seeds))
         rows.append(row)
     return rows
 
@@ -90,8 +109,9 @@ def compare_mean_to_one(case, ref, cands):
         else:
             scatter = values.std(ddof=1)
             difference = values.mean() - ref[key]
+            z = difference / (scatter * np.sqrt(1 + 1 / len(values))) if scatter > 0 else np.nan
             row.update(mean_difference=difference, seed_scatter=scatter, within_scatter=bool(abs(difference) <= scatter),
-                       z=difference / (scatter * np.sqrt(1 + 1 / len(values))) if scatter > 0 else np.nan)
+                       z=z, yardstick_seeds=len(values), p_chance=chance(z, len(values) - 1))
         rows.append(row)
     return rows
 
@@ -102,16 +122,47 @@ def rejudge(recorded, scatter_from, cases):
     rows = []
     earlier = pd.read_csv(recorded)
     for case in cases:
-        yardstick = seed_scatter(scatter_from, case)
+        yardstick, seeds = seed_scatter(scatter_from, case), seed_count(scatter_from, case)
         for _, old in earlier[(earlier["case"] == case) & (earlier["seeds"].astype(str) == "1")].iterrows():
             row = {"case": case, "observable": old["observable"], "seeds": 1,
                    "reference_mean": old["reference_mean"], "candidate_mean": old["candidate_mean"]}
             if old["observable"] == "shear_loop_s":
                 row["speed_up"] = old["speed_up"]
             else:
-                row.update(one_seed_verdict(old["mean_difference"], yardstick.get(old["observable"], np.nan)))
+                row.update(one_seed_verdict(old["mean_difference"], yardstick.get(old["observable"], np.nan), seeds))
             rows.append(row)
     return pd.DataFrame(rows)
+
+
+def compare_paired(case, ref, cand, seeds):
+    """Several seeds in both series (seed -> observables each): the mean of the paired
+    differences, judged by the reference's scatter (within_scatter) and by its own standard error
+    (z), with Welch's degrees of freedom for p_chance."""
+    rows = []
+    for key in ref[seeds[0]]:
+        a = np.array([ref[s][key] for s in seeds], dtype=float)
+        b = np.array([cand[s][key] for s in seeds], dtype=float)
+        row = {"case": case, "observable": key, "seeds": len(seeds), "reference_mean": a.mean(),
+               "candidate_mean": b.mean()}
+        if key == "shear_loop_s":
+            row["speed_up"] = float(np.mean(a / b))
+        else:
+            scatter = a.std(ddof=1)
+            difference = float((b - a).mean())
+            # Two series of n seeds that differ by chance only (chaos makes every change of
+            # the trajectory a new realization) differ in their means by sqrt(2/n) sigma,
+            # i.e. 0.8 sigma for 3 seeds: about one observable in five falls outside one
+            # sigma by chance. z: the difference in units of its own standard error.
+            error = np.sqrt((a.var(ddof=1) + b.var(ddof=1)) / len(seeds))
+            z = difference / error if error > 0 else np.nan
+            # (Welch's degrees of freedom for the two series' variances.)
+            dof = (error ** 4 / ((a.var(ddof=1) ** 2 + b.var(ddof=1) ** 2) / (len(seeds) ** 2 * (len(seeds) - 1)))
+                   if error > 0 else None)
+            row.update(mean_difference=difference, seed_scatter=float(scatter),
+                       within_scatter=bool(abs(difference) <= scatter),
+                       z=z, yardstick_seeds=len(seeds), p_chance=chance(z, dof))
+        rows.append(row)
+    return rows
 
 
 def compare(reference, candidate, cases, scatter_from=None):
@@ -125,31 +176,26 @@ def compare(reference, candidate, cases, scatter_from=None):
             rows += compare_mean_to_one(case, next(iter(ref.values())), list(cand.values()))
             continue
         if len(seeds) == 1 and scatter_from:
-            rows += compare_one_seed(case, seeds[0], ref[seeds[0]], cand[seeds[0]], seed_scatter(scatter_from, case))
+            rows += compare_one_seed(case, seeds[0], ref[seeds[0]], cand[seeds[0]], seed_scatter(scatter_from, case),
+                                     seed_count(scatter_from, case))
             continue
         if len(seeds) < 2:
             print("{}: fewer than 2 seeds in both series (and no --scatter-from), skipped".format(case))
             continue
-        for key in ref[seeds[0]]:
-            a = np.array([ref[s][key] for s in seeds], dtype=float)
-            b = np.array([cand[s][key] for s in seeds], dtype=float)
-            row = {"case": case, "observable": key, "seeds": len(seeds), "reference_mean": a.mean(),
-                   "candidate_mean": b.mean()}
-            if key == "shear_loop_s":
-                row["speed_up"] = float(np.mean(a / b))
-            else:
-                scatter = a.std(ddof=1)
-                difference = float((b - a).mean())
-                # Two series of n seeds that differ by chance only (chaos makes every change of
-                # the trajectory a new realization) differ in their means by sqrt(2/n) sigma,
-                # i.e. 0.8 sigma for 3 seeds: about one observable in five falls outside one
-                # sigma by chance. z: the difference in units of its own standard error.
-                error = np.sqrt((a.var(ddof=1) + b.var(ddof=1)) / len(seeds))
-                row.update(mean_difference=difference, seed_scatter=float(scatter),
-                           within_scatter=bool(abs(difference) <= scatter),
-                           z=difference / error if error > 0 else np.nan)
-            rows.append(row)
+        rows += compare_paired(case, ref, cand, seeds)
     return pd.DataFrame(rows)
+
+
+def family_chance(physics):
+    """A line on the smallest chance among the observables judged: with K of them, chance alone
+    gives one at p or below in 1 - (1 - p)^K of changes (Sidak), e.g. 0.34 for p = 0.05 and K = 8."""
+    p = physics["p_chance"].dropna() if "p_chance" in physics else pd.Series(dtype=float)
+    if p.empty:
+        return "no chance computed (the yardstick's number of seeds is not known)"
+    smallest, k = float(p.min()), len(p)
+    return ("smallest chance {:.3g} ({}); one of {} observables at that chance or below in {:.2f} of changes "
+            "that keep the physics".format(smallest, physics.loc[p.idxmin(), "observable"], k,
+                                           1.0 - (1.0 - smallest) ** k))
 
 
 def main(argv=None):
@@ -182,6 +228,7 @@ def main(argv=None):
     physics = table.dropna(subset=["within_scatter"])
     print("{} of {} observables within the seed-to-seed scatter (one sigma of the reference); "
           "largest |z| {:.2f}".format(int(physics["within_scatter"].sum()), len(physics), physics["z"].abs().max()))
+    print(family_chance(physics))
     benchmeta.write_meta(args.out, "same_physics_{}".format(args.name), started)
     print("wrote", path)
 

@@ -11,6 +11,7 @@ import time
 import numpy as np
 import pandas as pd
 import pytest
+from scipy import stats
 
 import run_cases  # noqa: F401  (puts the repository on sys.path)
 
@@ -137,12 +138,45 @@ def test_one_seed_difference_judged_by_another_series_scatter():
     ref = {"mu_m": 0.140, "W_0.50H_mm": 11.0, "c_Pa": 1.0, "shear_loop_s": 200.0}
     cand = {"mu_m": 0.150, "W_0.50H_mm": 14.0, "c_Pa": 2.0, "shear_loop_s": 100.0}
     rows = {r["observable"]: r for r in same_physics.compare_one_seed(
-        "dry", 1, ref, cand, {"mu_m": 0.016, "W_0.50H_mm": 1.75})}
-    assert rows["mu_m"]["z"] == pytest.approx(0.010 / (np.sqrt(2) * 0.016))
+        "dry", 1, ref, cand, {"mu_m": 0.016, "W_0.50H_mm": 1.75}, yardstick_seeds=3)}
+    z = 0.010 / (np.sqrt(2) * 0.016)
+    assert rows["mu_m"]["z"] == pytest.approx(z)
+    # Student's t with 2 degrees of freedom, two-sided, in closed form: p = 1 - |z| / sqrt(z^2 + 2)
+    assert rows["mu_m"]["p_chance"] == pytest.approx(1.0 - z / np.sqrt(z * z + 2.0))
+    assert rows["mu_m"]["yardstick_seeds"] == 3
     assert rows["mu_m"]["within_scatter"] is True
     assert rows["W_0.50H_mm"]["within_scatter"] is False
     assert rows["shear_loop_s"]["speed_up"] == pytest.approx(2.0)
     assert rows["c_Pa"]["within_scatter"] != rows["c_Pa"]["within_scatter"]  # NaN: no yardstick
+
+
+def test_paired_series_judged_with_welchs_degrees_of_freedom():
+    """bench/same_physics.py, 3 seeds in both series: the mean paired difference over its standard
+    error; with equal variances, Welch's degrees of freedom are 2 (n - 1) = 4."""
+    import same_physics
+    ref = {s: {"mu_m": m, "shear_loop_s": 200.0} for s, m in zip((1, 2, 3), (0.0, 1.0, 2.0))}
+    cand = {s: {"mu_m": m, "shear_loop_s": 100.0} for s, m in zip((1, 2, 3), (1.0, 2.0, 3.0))}
+    rows = {r["observable"]: r for r in same_physics.compare_paired("dry", ref, cand, [1, 2, 3])}
+    z = 1.0 / np.sqrt(2.0 / 3.0)
+    assert rows["mu_m"]["z"] == pytest.approx(z)
+    assert rows["mu_m"]["p_chance"] == pytest.approx(2 * stats.t.sf(z, 4))
+    assert rows["mu_m"]["within_scatter"] is True  # |1.0| <= the reference's sigma of 1.0
+    assert rows["shear_loop_s"]["speed_up"] == pytest.approx(2.0)
+
+
+def test_the_chance_of_the_largest_difference_among_several():
+    """bench/same_physics.py: a |z| of 3.42 by a 3-seed yardstick happens by chance about one time
+    in 13 (t, 2 degrees of freedom), and the smallest p of K observables is that small in
+    1 - (1 - p)^K of changes; without a known seed count, no chance is claimed."""
+    import same_physics
+    p = same_physics.chance(-3.42, 2)
+    assert p == pytest.approx(1.0 - 3.42 / np.sqrt(3.42 ** 2 + 2.0))
+    assert 0.07 < p < 0.08
+    assert same_physics.chance(3.42, None) != same_physics.chance(3.42, None)  # NaN
+    physics = pd.DataFrame(dict(observable=["mu_m", "R_c_0.75H_mm", "W_0.75H_mm"], p_chance=[0.5, p, 0.9]))
+    line = same_physics.family_chance(physics)
+    assert "R_c_0.75H_mm" in line and "{:.2f}".format(1.0 - (1.0 - p) ** 3) in line
+    assert "not known" in same_physics.family_chance(physics.assign(p_chance=np.nan))
 
 
 def loop_line(seconds, steps, atoms, finish="Tue Dec 15 10:30:17 2026"):
@@ -421,7 +455,9 @@ def test_a_series_mean_against_one_reference_run():
     rows = {r["observable"]: r for r in same_physics.compare_mean_to_one("dry", ref, cands)}
     assert rows["W_0.50H_mm"]["candidate_mean"] == pytest.approx(11.0)
     assert rows["W_0.50H_mm"]["seed_scatter"] == pytest.approx(1.0)
-    assert rows["W_0.50H_mm"]["z"] == pytest.approx(-1.0 / np.sqrt(4 / 3))
+    z = -1.0 / np.sqrt(4 / 3)
+    assert rows["W_0.50H_mm"]["z"] == pytest.approx(z)
+    assert rows["W_0.50H_mm"]["p_chance"] == pytest.approx(1.0 - abs(z) / np.sqrt(z * z + 2.0))
     assert rows["W_0.50H_mm"]["within_scatter"] is True
     assert rows["shear_loop_s"]["speed_up"] == pytest.approx(2.0)
 
@@ -554,9 +590,12 @@ def test_recorded_one_seed_differences_judged_anew(tmp_path, monkeypatch):
              candidate_mean=7.0, mean_difference=1.0, speed_up=np.nan),
     ]).to_csv(recorded, index=False)
     monkeypatch.setattr(same_physics, "seed_scatter", lambda series, case: {"mu_m": 0.004})
+    monkeypatch.setattr(same_physics, "seed_count", lambda series, case: 6)
     table = same_physics.rejudge(str(recorded), "yardstick", ["willett_42nl"]).set_index("observable")
     assert list(table.index) == ["mu_m", "shear_loop_s"]
     assert table.loc["mu_m", "z"] == pytest.approx(-0.007 / (np.sqrt(2) * 0.004))
+    assert table.loc["mu_m", "yardstick_seeds"] == 6
+    assert table.loc["mu_m", "p_chance"] == pytest.approx(2 * stats.t.sf(0.007 / (np.sqrt(2) * 0.004), 5))
     assert not table.loc["mu_m", "within_scatter"]
     assert table.loc["shear_loop_s", "speed_up"] == pytest.approx(2.0)
 

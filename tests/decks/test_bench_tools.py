@@ -164,6 +164,23 @@ def test_paired_series_judged_with_welchs_degrees_of_freedom():
     assert rows["shear_loop_s"]["speed_up"] == pytest.approx(2.0)
 
 
+def test_a_series_scatter_with_the_uncertainty_of_its_sigma():
+    """bench/seed_scatter.py: each seed's value, sigma over the seeds, its 95% interval (with 3
+    seeds 0.52 to 6.28 times sigma: chi-square with 2 degrees of freedom) and the sigma of the
+    first K seeds; a single seed is refused."""
+    import seed_scatter
+    runs = [(s, {"mu_m": m, "shear_loop_s": 10.0}) for s, m in zip((11, 22, 33, 44), (0.10, 0.12, 0.14, 0.30))]
+    row = seed_scatter.scatter_table(runs, "dry", first=3).set_index("observable").loc["mu_m"]
+    assert row["seeds"] == 4 and row["s44"] == 0.30
+    assert row["sigma"] == pytest.approx(np.std([0.10, 0.12, 0.14, 0.30], ddof=1))
+    assert row["sigma_first3"] == pytest.approx(0.02)
+    low, high = seed_scatter.sigma_interval(1.0, 3)
+    assert low == pytest.approx(0.5207, abs=1e-4) and high == pytest.approx(6.285, abs=1e-3)
+    assert row["sigma_95_low"] < row["sigma"] < row["sigma_95_high"]
+    with pytest.raises(ValueError, match="2 or more"):
+        seed_scatter.scatter_table(runs[:1], "dry")
+
+
 def test_the_chance_of_the_largest_difference_among_several():
     """bench/same_physics.py: a |z| of 3.42 by a 3-seed yardstick happens by chance about one time
     in 13 (t, 2 degrees of freedom), and the smallest p of K observables is that small in

@@ -47,17 +47,33 @@ def observables(summary):
     return values
 
 
+def load_runs(series):
+    """paper_report.load of one series directory, or of several comma-separated ones pooled into
+    one yardstick (series of other seeds, e.g. seeds added later); a seed in two is refused."""
+    runs = {}
+    for directory in series.split(","):
+        for case, found in paper_report.load(directory).items():
+            runs.setdefault(case, []).extend(found)
+    for case, found in runs.items():
+        seeds = [summary["seed"] for summary, _, _ in found]
+        if len(set(seeds)) != len(seeds):
+            raise ValueError("{}: a seed in two of the series {} ({})".format(case, series, sorted(seeds)))
+        found.sort(key=lambda run: run[0]["seed"])
+    return runs
+
+
 def seed_scatter(series, case):
-    """Observable -> standard deviation over the seeds of `case` in a series of 2 seeds or more."""
-    runs = [observables(s) for s, _, _ in paper_report.load(series).get(case, [])]
+    """Observable -> standard deviation over the seeds of `case` in a series (or several pooled,
+    load_runs) of 2 seeds or more."""
+    runs = [observables(s) for s, _, _ in load_runs(series).get(case, [])]
     if len(runs) < 2:
         return {}
     return {key: float(np.std([r[key] for r in runs], ddof=1)) for key in runs[0]}
 
 
 def seed_count(series, case):
-    """How many seeds of `case` a series holds (the yardstick's sample size)."""
-    return len(paper_report.load(series).get(case, []))
+    """How many seeds of `case` a series (or several pooled) holds: the yardstick's sample size."""
+    return len(load_runs(series).get(case, []))
 
 
 def chance(z, dof):
@@ -208,18 +224,22 @@ def main(argv=None):
     p.add_argument("--name", required=True)
     p.add_argument("--label", default="")
     p.add_argument("--scatter-from", help="with one seed in both series: the series (2 seeds or more) whose "
-                   "seed-to-seed scatter judges the difference, e.g. results/paper/demo")
+                   "seed-to-seed scatter judges the difference, e.g. results/paper/demo; several "
+                   "comma-separated series of other seeds are pooled")
     p.add_argument("--out", default=os.path.join(ROOT, "bench", "results"))
     args = p.parse_args(argv)
     started = time.time()
-    if args.rejudge:
-        if not args.scatter_from:
-            p.error("--rejudge needs --scatter-from")
-        table = rejudge(args.rejudge, args.scatter_from, args.cases.split(","))
-    elif args.reference and args.candidate:
-        table = compare(args.reference, args.candidate, args.cases.split(","), args.scatter_from)
-    else:
+    if args.rejudge and not args.scatter_from:
+        p.error("--rejudge needs --scatter-from")
+    if not args.rejudge and not (args.reference and args.candidate):
         p.error("give --reference and --candidate, or --rejudge and --scatter-from")
+    try:
+        if args.rejudge:
+            table = rejudge(args.rejudge, args.scatter_from, args.cases.split(","))
+        else:
+            table = compare(args.reference, args.candidate, args.cases.split(","), args.scatter_from)
+    except ValueError as error:  # (a seed in two pooled series)
+        p.error(str(error))
     table.insert(0, "change", args.label or args.name)
     path = os.path.join(args.out, "same_physics_{}.csv".format(args.name))
     table.to_csv(path, index=False, float_format="%.4g")

@@ -6,8 +6,8 @@ its 95% interval. A sigma from n seeds is itself uncertain: with 3 seeds the tru
 widened with seeds, not trusted. --first K adds the sigma of the series' first K seeds (e.g.
 the 3 of an earlier yardstick, now among more).
 
-    /usr/bin/python3 bench/seed_scatter.py --series DIR/paper --cases willett_42nl --first 3 \\
-        --name paper_willett_6seeds
+    /usr/bin/python3 bench/seed_scatter.py --series DIR/paper[,DIR2/paper] --cases willett_42nl \\
+        --first 3 --name paper_willett_6seeds
 
 Writes bench/results/seed_scatter_<name>.csv and .meta.json.
 """
@@ -24,7 +24,6 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, ROOT)
 sys.path.insert(0, os.path.join(ROOT, "bench"))
 import benchmeta  # noqa: E402
-import paper_report  # noqa: E402
 import same_physics  # noqa: E402
 
 
@@ -61,14 +60,18 @@ def scatter_table(runs, case, first=None):
 
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--series", required=True, help="a bench/paper.py results directory of one scene (RESULTS/<scene>)")
+    p.add_argument("--series", required=True, help="a bench/paper.py results directory of one scene "
+                   "(RESULTS/<scene>), or several comma-separated ones of other seeds, pooled")
     p.add_argument("--cases", default="willett_42nl")
     p.add_argument("--first", type=int, help="also the sigma of the first K seeds")
     p.add_argument("--name", required=True)
     p.add_argument("--out", default=os.path.join(ROOT, "bench", "results"))
     args = p.parse_args(argv)
     started = time.time()
-    loaded = paper_report.load(args.series)
+    try:
+        loaded = same_physics.load_runs(args.series)
+    except ValueError as error:
+        p.error(str(error))
     tables = []
     for case in args.cases.split(","):
         runs = [(s["seed"], same_physics.observables(s)) for s, _, _ in loaded.get(case, [])]

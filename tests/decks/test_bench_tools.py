@@ -181,6 +181,26 @@ def test_a_series_scatter_with_the_uncertainty_of_its_sigma():
         seed_scatter.scatter_table(runs[:1], "dry")
 
 
+def test_series_of_other_seeds_pooled_into_one_yardstick(tmp_path):
+    """bench/same_physics.py load_runs: comma-separated series are pooled, seeds in order; a seed
+    in two of them is refused (it would count one realization twice)."""
+    import same_physics
+
+    def run(series, seed):
+        here = tmp_path / series / "runs" / "willett_42nl_s{}".format(seed)
+        here.mkdir(parents=True)
+        (here / "summary.json").write_text(json.dumps({"case": "willett_42nl", "seed": seed}))
+        (here / "fields.csv").write_text("r,z\n0,0\n")
+        (here / "contacts_sample.csv").write_text("f\n0\n")
+
+    run("old", 30), run("old", 10), run("new", 20)
+    pooled = same_physics.load_runs("{},{}".format(tmp_path / "old", tmp_path / "new"))
+    assert [summary["seed"] for summary, _, _ in pooled["willett_42nl"]] == [10, 20, 30]
+    run("again", 20)
+    with pytest.raises(ValueError, match="a seed in two"):
+        same_physics.load_runs("{},{}".format(tmp_path / "new", tmp_path / "again"))
+
+
 def test_the_chance_of_the_largest_difference_among_several():
     """bench/same_physics.py: a |z| of 3.42 by a 3-seed yardstick happens by chance about one time
     in 13 (t, 2 degrees of freedom), and the smallest p of K observables is that small in

@@ -269,6 +269,14 @@ STUDIES = [
     ("same_physics_paper_willett_touching_first", "42c. Study 42 at the paper's scale: Willett 42 nl with "
      "touching_first against LIGGGHTS' order on the same packing, judged by three seeds' scatter",
      "same_physics_paper_willett_touching_first.csv", None, None),
+    ("seed_scatter_paper_willett_6seeds", "43. The yardstick widened: Willett 42 nl at the paper's scale on six seeds",
+     "seed_scatter_paper_willett_6seeds.csv", None, None),
+    ("same_physics_paper_willett_grouped_6seeds", "43a. Study 37e's grouped forces (seed 15485863) judged by the "
+     "six seeds", "same_physics_paper_willett_grouped_6seeds.csv", None, None),
+    ("same_physics_paper_willett_list_order_s3_6seeds", "43b. Study 38c's grouped forces (seed 198491317) judged by "
+     "the six seeds", "same_physics_paper_willett_list_order_s3_6seeds.csv", None, None),
+    ("same_physics_paper_willett_touching_first_6seeds", "43c. Study 42c's touching_first (seed 15485863) judged by "
+     "the six seeds", "same_physics_paper_willett_touching_first_6seeds.csv", None, None),
 ]
 
 

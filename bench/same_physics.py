@@ -204,7 +204,9 @@ def compare(reference, candidate, cases, scatter_from=None):
 
 def family_chance(physics):
     """A line on the smallest chance among the observables judged: with K of them, chance alone
-    gives one at p or below in 1 - (1 - p)^K of changes (Sidak), e.g. 0.34 for p = 0.05 and K = 8."""
+    gives one at p or below in 1 - (1 - p)^K of changes (Sidak), e.g. 0.34 for p = 0.05 and K = 8.
+    (As if the K were independent; mu_m and c come from one fit and R_c, W from one band, so the
+    true chance is somewhat smaller.)"""
     p = physics["p_chance"].dropna() if "p_chance" in physics else pd.Series(dtype=float)
     if p.empty:
         return "no chance computed (the yardstick's number of seeds is not known)"

@@ -277,6 +277,8 @@ STUDIES = [
      "the six seeds", "same_physics_paper_willett_list_order_s3_6seeds.csv", None, None),
     ("same_physics_paper_willett_touching_first_6seeds", "43c. Study 42c's touching_first (seed 15485863) judged by "
      "the six seeds", "same_physics_paper_willett_touching_first_6seeds.csv", None, None),
+    ("same_physics_paper_willett_touching_first_s4", "43d. touching_first on a second packing (seed 217645177) "
+     "against LIGGGHTS' order, judged by the six seeds", "same_physics_paper_willett_touching_first_s4.csv", None, None),
 ]
 
 

@@ -62,18 +62,13 @@ def load_runs(series):
     return runs
 
 
-def seed_scatter(series, case):
-    """Observable -> standard deviation over the seeds of `case` in a series (or several pooled,
-    load_runs) of 2 seeds or more."""
+def yardstick(series, case):
+    """({observable: standard deviation over the seeds}, number of seeds) of `case` in a series
+    (or several pooled, load_runs); no deviations with fewer than 2 seeds."""
     runs = [observables(s) for s, _, _ in load_runs(series).get(case, [])]
     if len(runs) < 2:
-        return {}
-    return {key: float(np.std([r[key] for r in runs], ddof=1)) for key in runs[0]}
-
-
-def seed_count(series, case):
-    """How many seeds of `case` a series (or several pooled) holds: the yardstick's sample size."""
-    return len(load_runs(series).get(case, []))
+        return {}, len(runs)
+    return {key: float(np.std([r[key] for r in runs], ddof=1)) for key in runs[0]}, len(runs)
 
 
 def chance(z, dof):
@@ -138,14 +133,14 @@ def rejudge(recorded, scatter_from, cases):
     rows = []
     earlier = pd.read_csv(recorded)
     for case in cases:
-        yardstick, seeds = seed_scatter(scatter_from, case), seed_count(scatter_from, case)
+        scatter, seeds = yardstick(scatter_from, case)
         for _, old in earlier[(earlier["case"] == case) & (earlier["seeds"].astype(str) == "1")].iterrows():
             row = {"case": case, "observable": old["observable"], "seeds": 1,
                    "reference_mean": old["reference_mean"], "candidate_mean": old["candidate_mean"]}
             if old["observable"] == "shear_loop_s":
                 row["speed_up"] = old["speed_up"]
             else:
-                row.update(one_seed_verdict(old["mean_difference"], yardstick.get(old["observable"], np.nan), seeds))
+                row.update(one_seed_verdict(old["mean_difference"], scatter.get(old["observable"], np.nan), seeds))
             rows.append(row)
     return pd.DataFrame(rows)
 
@@ -192,8 +187,8 @@ def compare(reference, candidate, cases, scatter_from=None):
             rows += compare_mean_to_one(case, next(iter(ref.values())), list(cand.values()))
             continue
         if len(seeds) == 1 and scatter_from:
-            rows += compare_one_seed(case, seeds[0], ref[seeds[0]], cand[seeds[0]], seed_scatter(scatter_from, case),
-                                     seed_count(scatter_from, case))
+            scatter, count = yardstick(scatter_from, case)
+            rows += compare_one_seed(case, seeds[0], ref[seeds[0]], cand[seeds[0]], scatter, count)
             continue
         if len(seeds) < 2:
             print("{}: fewer than 2 seeds in both series (and no --scatter-from), skipped".format(case))

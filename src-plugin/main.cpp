@@ -32,9 +32,10 @@
 // table walks of the scattered loads, presumably: not measured); with transparent huge pages the
 // same run is a percent or two faster (doc/performance.md, study 41a). The kernel gives them on
 // request (its default, `madvise`), and glibc's malloc requests them only if GLIBC_TUNABLES
-// holds glibc.malloc.hugetlb=1 when the process starts: so the launcher starts itself once more with it, unless it is set already (by the user or by
-// that start), the kernel gives none, or WETGRAN_HUGEPAGES=0. If the exec fails, the run goes on
-// without. (Before MPI_Init: mpirun's environment is kept; the process keeps its pid and its name.)
+// holds glibc.malloc.hugetlb=1 when the process starts: so the launcher starts itself once more
+// with it, unless it is set already (by the user or by that start), the kernel gives none, or
+// WETGRAN_HUGEPAGES=0. If the exec fails, the run goes on without. (Before MPI_Init: mpirun's
+// environment is kept; the process keeps its pid and its name.)
 static void startWithHugePages(char **argv)
 {
     const char *wanted = std::getenv("WETGRAN_HUGEPAGES");

@@ -206,7 +206,7 @@ void FixNeighlistBonded::trim()
             ++k;
         }
         for (size_t m = 0; m < laterNeighbours_.size(); ++m, ++k)
-            place(k, laterNeighbours_[m], laterFlags_[m], &laterValues_[m * dnum]);
+            place(k, laterNeighbours_[m], laterFlags_[m], laterValues_.data() + m * dnum);
         list->numneigh[i] = k;
         listed += n;
         kept += k;

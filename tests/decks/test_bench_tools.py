@@ -626,8 +626,7 @@ def test_recorded_one_seed_differences_judged_anew(tmp_path, monkeypatch):
         dict(change="x", case="willett_42nl", observable="c_Pa", seeds=3, reference_mean=6.0,
              candidate_mean=7.0, mean_difference=1.0, speed_up=np.nan),
     ]).to_csv(recorded, index=False)
-    monkeypatch.setattr(same_physics, "seed_scatter", lambda series, case: {"mu_m": 0.004})
-    monkeypatch.setattr(same_physics, "seed_count", lambda series, case: 6)
+    monkeypatch.setattr(same_physics, "yardstick", lambda series, case: ({"mu_m": 0.004}, 6))
     table = same_physics.rejudge(str(recorded), "yardstick", ["willett_42nl"]).set_index("observable")
     assert list(table.index) == ["mu_m", "shear_loop_s"]
     assert table.loc["mu_m", "z"] == pytest.approx(-0.007 / (np.sqrt(2) * 0.004))

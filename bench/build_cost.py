@@ -4,7 +4,9 @@ against the commit before it; or one deck against another, --inputs-a/--inputs-b
 Willett 42 nl, each resumed from the same restart file of its run in steady shear (or both from
 a settled packing), in interleaved rounds (the order rotated every round) on each number of
 ranks. Per round and number of ranks: each model's speed-up of build B over build A and Willett
-over dry with each; the medians over the rounds. Both builds must give the same trajectory when
+over dry with each, per grain-step and per interacting pair (the touching pairs and bridges on
+the gap of each run's last contact dump: Willett's physics has pairs that dry has not); the
+medians over the rounds. Both builds must give the same trajectory when
 the change keeps the bits: the last particle dumps of A and B are compared byte for byte. A
 change of the contact history's layout keeps the bits but not the restart files: --willett-b
 gives B its own file of the same state.
@@ -31,6 +33,7 @@ import pandas as pd  # noqa: E402
 
 import benchmeta  # noqa: E402
 import neighlist_cost  # noqa: E402
+import pair_work  # noqa: E402
 import paper  # noqa: E402
 
 MODELS = ("dry", "willett")
@@ -44,8 +47,15 @@ def ratios(frame):
     out = seconds.index.to_frame(index=False)
     for model in MODELS:
         out["{}_speed_up_b_over_a".format(model)] = (seconds[("a", model)] / seconds[("b", model)]).values
+    pairs = frame.assign(pairs=frame["touching_pairs"] + frame["gap_pairs"]).pivot_table(
+        index=["round", "nprocs"], columns=["build", "model"], values="pairs")
     for build in BUILDS:
-        out["willett_over_dry_{}".format(build)] = (seconds[(build, "willett")] / seconds[(build, "dry")]).values
+        over = seconds[(build, "willett")] / seconds[(build, "dry")]
+        out["willett_over_dry_{}".format(build)] = over.values
+        # per interacting pair (touching or a bridge on the gap): the loop's overhead without the
+        # pairs that Willett's physics adds
+        out["willett_over_dry_per_pair_{}".format(build)] = (
+            over * pairs[(build, "dry")] / pairs[(build, "willett")]).values
     same = frame[frame["build"] == "b"].groupby(["round", "nprocs"])["same_last_dump_as_a"].all()
     out["same_last_dumps"] = [bool(same.loc[k]) for k in seconds.index]
     return out
@@ -66,6 +76,8 @@ def run_round(args, k, nprocs, restarts):
         restart = restarts[(build, model)]
         row = neighlist_cost.timed_run(args, "{}_{}".format(build, model), model, model_vars, nprocs, restart,
                                        liggghts=getattr(args, build))
+        # The work the step had: what the last contact dump holds (willett_over_dry_per_pair).
+        row["touching_pairs"], row["gap_pairs"] = pair_work.last_counts(os.path.dirname(row["last_dump"]))
         row.update(build=build, round=k)
         done[(build, model)] = row
         print("round {} build {} {} on {} rank(s): {:.2f} s for {} steps ({:.3g} grain-steps/s)".format(

@@ -279,6 +279,14 @@ STUDIES = [
      "the six seeds", "same_physics_paper_willett_touching_first_6seeds.csv", None, None),
     ("same_physics_paper_willett_touching_first_s4", "43d. touching_first on a second packing (seed 217645177) "
      "against LIGGGHTS' order, judged by the six seeds", "same_physics_paper_willett_touching_first_s4.csv", None, None),
+    ("build_cost_per_pair_late", "44. Willett over dry per interacting pair late in the shear (paper quarter at "
+     "t = 7.6 s, 2 ranks)", "build_cost_per_pair_late_ratios.csv", None, None),
+    ("build_cost_per_pair_first_part", "44a. The same for the shear's first 50,000 steps, from rest (paper quarter, "
+     "2 ranks)", "build_cost_per_pair_first_part_ratios.csv", None, None),
+    ("pair_work_e2e_willett_over_dry", "44b. The pairs of an end-to-end run's output window, part by part (rows "
+     "e2e42 and e2e42b)", "pair_work_e2e_willett_over_dry_ratios.csv", None, None),
+    ("tried_session44", "44c. Tried and not kept: LIGGGHTS' skin 0.5 r_max for Willett (paper quarter at t = 7.6 s, "
+     "2 ranks)", "tried_session44.csv", None, None),
 ]
 
 

@@ -691,3 +691,66 @@ def test_inner_share_counts_reads_the_first_run_and_sets_the_thermo_columns(tmp_
     copy = inner_share_counts.inputs_with_counts(str(tmp_path))
     shear = open(os.path.join(copy, "splitbottom", "shear.in")).read()
     assert 'variable model_thermo string "{}"'.format(inner_share_counts.COLUMNS) in shear
+
+
+def _write_contact_dump(path, step, deltas):
+    """A pair contact dump as the deck writes it (16 columns, delta the 13th)."""
+    rows = ["0 0 0 0 0 0 {} {} 0 0 0 0 {} 0 0 0".format(k + 1, k + 2, d) for k, d in enumerate(deltas)]
+    path.write_text("ITEM: TIMESTEP\n{}\nITEM: NUMBER OF ENTRIES\n{}\nITEM: BOX BOUNDS ff ff ff\n0 1\n0 1\n0 1\n"
+                    "ITEM: ENTRIES {}\n{}\n".format(step, len(deltas), " ".join("c_pgl[{}]".format(k) for k in
+                                                                                    range(1, 17)), "\n".join(rows)))
+
+
+def _write_pair_work_run(run, loops, counts):
+    """A bench/paper.py run directory: run_info.json, a contact dump per (step, deltas) and a
+    log of the shear stage whose parts took `loops` [(seconds, pair seconds, steps)]."""
+    run.mkdir()
+    columns = ["x1", "y1", "z1", "x2", "y2", "z2", "id1", "id2", "periodic", "fx", "fy", "fz", "delta", "cx",
+               "cy", "cz"]
+    (run / "run_info.json").write_text(json.dumps({"contact_columns": columns, "wall_contact_columns": ["a"]}))
+    for step, deltas in counts:
+        _write_contact_dump(run / "contacts.{}.dump".format(step), step, deltas)
+    work = run.parent / (run.name + "_work")
+    work.mkdir()
+    log = "filling\nin.splitbottom: shearing 1.0 s\n"
+    for seconds, pair, steps in loops:
+        log += ("Loop time of {} on 2 procs for {} steps with 10 atoms\n\nPair  time (%) = {} (50)\n"
+                .format(seconds, steps, pair))
+    (work / "log.liggghts").write_text(log)
+
+
+def test_pair_work_counts_each_parts_pairs_and_gives_the_cost_per_interacting_pair(tmp_path):
+    """Each shear part's dumps (first < step <= last) give its touching pairs (delta > 0) and
+    bridges on the gap (delta <= 0); B over A per grain-step and per interacting pair."""
+    import pair_work
+    _write_pair_work_run(tmp_path / "dry", [(10.0, 8.0, 100), (10.0, 8.0, 100)],
+                         [(100, [1e-6, 2e-6]), (200, [1e-6, 1e-6])])
+    _write_pair_work_run(tmp_path / "wet", [(15.0, 12.0, 100), (12.0, 9.0, 100)],
+                         [(100, [1e-6, 2e-6, -1e-5]), (150, [1e-6, 1e-6, 1e-6, -1e-5]), (200, [1e-6, 1e-6, 0.0])])
+    dry = pair_work.part_table(str(tmp_path / "dry"), "a")
+    wet = pair_work.part_table(str(tmp_path / "wet"), "b")
+    assert list(wet["first_step"]) == [0, 100] and list(wet["dumps"]) == [1, 2]
+    assert list(wet["touching"]) == [2.0, 2.5] and list(wet["gap"]) == [1.0, 1.0]
+    assert wet["loop_ns_per_pair_step"][1] == pytest.approx(1e9 * 12.0 / (100 * 3.5))
+    table = pair_work.ratios(dry, wet)
+    assert list(table["loop_b_over_a"]) == pytest.approx([1.5, 1.2])
+    assert list(table["interacting_b_over_a"]) == pytest.approx([1.5, 1.75])
+    assert list(table["loop_per_pair_b_over_a"]) == pytest.approx([1.0, 1.2 / 1.75])
+    assert list(table["pair_per_pair_b_over_a"]) == pytest.approx([1.5 / 1.5, 9.0 / 8.0 / 1.75])
+    assert pair_work.last_counts(str(tmp_path / "wet")) == (2, 1)
+    assert np.isnan(pair_work.last_counts(str(tmp_path))[0])
+
+
+def test_build_cost_gives_willett_over_dry_per_interacting_pair():
+    import build_cost
+    rows = []
+    for build, dry_s, wet_s in (("a", 10.0, 13.0), ("b", 10.0, 12.0)):
+        rows.append(dict(round=0, nprocs=2, build=build, model="dry", seconds=dry_s, touching_pairs=100,
+                         gap_pairs=0, same_last_dump_as_a=True))
+        rows.append(dict(round=0, nprocs=2, build=build, model="willett", seconds=wet_s, touching_pairs=104,
+                         gap_pairs=26, same_last_dump_as_a=True))
+    table = build_cost.ratios(pd.DataFrame(rows))
+    assert table["willett_over_dry_a"][0] == pytest.approx(1.3)
+    assert table["willett_over_dry_per_pair_a"][0] == pytest.approx(1.0)
+    assert table["willett_over_dry_per_pair_b"][0] == pytest.approx(1.2 / 1.3)
+    assert table["willett_speed_up_b_over_a"][0] == pytest.approx(13.0 / 12.0)

@@ -285,7 +285,9 @@ STUDIES = [
      "2 ranks)", "build_cost_per_pair_first_part_ratios.csv", None, None),
     ("pair_work_e2e_willett_over_dry", "44b. The pairs of an end-to-end run's output window, part by part (rows "
      "e2e42 and e2e42b)", "pair_work_e2e_willett_over_dry_ratios.csv", None, None),
-    ("tried_session44", "44c. Tried and not kept: LIGGGHTS' skin 0.5 r_max for Willett (paper quarter at t = 7.6 s, "
+    ("shear_speed_paper_s44", "44c. Study 37 again, per interacting pair: the paper quarter from rest against "
+     "LIGGGHTS' own dry loop", "shear_speed_paper_s44_ratios.csv", None, "shear_speed_paper_s44.png"),
+    ("tried_session44", "44d. Tried and not kept: LIGGGHTS' skin 0.5 r_max for Willett (paper quarter at t = 7.6 s, "
      "2 ranks)", "tried_session44.csv", None, None),
 ]
 

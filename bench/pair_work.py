@@ -35,6 +35,10 @@ import splitbottom_runs  # noqa: E402
 from postproc import read  # noqa: E402
 
 PAIR_TIME = re.compile(r"^Pair\s+time \(%\) = ([\d.e+-]+)", re.M)
+# The columns of a pair contact dump of `compute pair/gran/local id pos force contactPoint delta`
+# (shear.in's contact_columns in run_info.json; bench/decks/in.stock_loop writes the same).
+PAIR_COLUMNS = ["x1", "y1", "z1", "x2", "y2", "z2", "id1", "id2", "periodic", "fx", "fy", "fz", "delta", "cx", "cy",
+                "cz"]
 
 
 def shear_parts(logs):

@@ -8,8 +8,10 @@ grains: the settled demo quarter (3,230 grains, 90 degree sector), timed as grai
 - `deck`: the shear stage of inputs/in.splitbottom from the same packing (meshes, rotation, glued
   layers, periodic seam, thermo), dry and Willett 42 nl.
 Each on 1 and 2 MPI ranks, in interleaved rounds (this VM's speed drifts by up to 40%, so every
-ratio is taken within a round, then its median over the rounds). With --profile, a perf profile
-of the deck's dry shear stage on one rank, grouped by what the time is spent on.
+ratio is taken within a round, then its median over the rounds). Each run also counts its pairs
+at its end (touching, and bridges on the gap), for Willett over dry per interacting pair. With
+--profile, a perf profile of the deck's dry shear stage on one rank, grouped by what the time is
+spent on.
 
     /usr/bin/python3 bench/shear_speed.py [--packing P] [--rounds 3] [--steps 6000] [--profile]
 
@@ -34,6 +36,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "bench"))
 sys.path.insert(0, os.path.join(ROOT, "inputs", "verify"))
 import benchmeta  # noqa: E402
+import pair_work  # noqa: E402
 import run_cases  # noqa: E402
 import splitbottom_runs  # noqa: E402
 
@@ -67,13 +70,18 @@ def box_top_for_cut(path):
 
 
 def stock_loop(binary, packing, ztop, dt, steps, nprocs, model, scene):
+    """((seconds, steps, grains) of the timed run, (touching pairs, pairs on the gap) after it,
+    the output) of bench/decks/in.stock_loop."""
     work = os.path.join(ROOT, "runs", "bench_shear_speed", "stock")
+    pairs_dump = os.path.join(work, "pairs.dump")
     variables = dict(CELLS[scene], packing=packing, ztop=ztop, dt=dt, steps=steps, model=model,
-                     here=os.path.join(ROOT, "inputs"))
+                     here=os.path.join(ROOT, "inputs"), count_pairs=1, pairs_dump=pairs_dump)
     if model == "willett":
         variables.update(WILLETT)
     proc = run_cases.run_deck(binary, STOCK_DECK, variables, work, nprocs=nprocs)
-    return splitbottom_runs.loops(proc.stdout)[-1], proc.stdout
+    timed = [loop for loop in splitbottom_runs.loops(proc.stdout) if loop[1] > 0][-1]  # not the dump's run 0
+    counts = pair_work.counts_of(pairs_dump, {"contact_columns": pair_work.PAIR_COLUMNS})
+    return timed, counts[max(counts)], proc.stdout
 
 
 def deck(liggghts, packing, t_shear, nprocs, model, scene, work=None, **extra):
@@ -220,16 +228,21 @@ def main(argv=None):
     for k in range(args.rounds):
         for where, build, model in configs:
             for nprocs in (1, 2):
-                if where == "deck" and build == "before":
-                    (seconds, steps, grains), _ = deck(args.before, packing, t_shear, nprocs, model, args.scene, skin_frac=0.5)
-                elif where == "deck":
-                    (seconds, steps, grains), _ = deck(args.liggghts, packing, t_shear, nprocs, model, args.scene)
+                if where == "deck":
+                    before = build == "before"
+                    work = os.path.join(ROOT, "runs", "bench_shear_speed", "deck")
+                    (seconds, steps, grains), _ = deck(args.before if before else args.liggghts, packing, t_shear,
+                                                       nprocs, model, args.scene, work=work,
+                                                       **(dict(skin_frac=0.5) if before else {}))
+                    touching, gap = pair_work.last_counts(os.path.join(work, "out"))
                 else:
                     binary = STOCK_BINARY if build == "stock binary" else args.liggghts
-                    (seconds, steps, grains), _ = stock_loop(binary, packing, ztop, dt, args.steps, nprocs, model, args.scene)
+                    (seconds, steps, grains), (touching, gap), _ = stock_loop(binary, packing, ztop, dt, args.steps,
+                                                                             nprocs, model, args.scene)
                 rows.append({"round": k, "where": where, "build": build, "model": model, "nprocs": nprocs,
                              "seconds": seconds, "steps": steps, "grains": grains,
-                             "grain_steps_per_s": steps * grains / seconds})
+                             "grain_steps_per_s": steps * grains / seconds,
+                             "touching_pairs": touching, "gap_pairs": gap})
                 print("round {} {:10s} {:12s} {:8s} {} rank(s): {:.2f} s, {:.3g} grain-steps/s".format(
                     k, where, build, model, nprocs, seconds, rows[-1]["grain_steps_per_s"]), flush=True)
     table = pd.DataFrame(rows)
@@ -246,11 +259,17 @@ def main(argv=None):
 def report(table, args):
     """The ratios (shear_speed_ratios.csv) and the figure (shear_speed.png) from the runs."""
 
-    def rate(frame, key):
+    def run_of(frame, key):
         where, build, model, nprocs = key
-        sel = frame[(frame["where"] == where) & (frame["build"] == build) & (frame["model"] == model) &
-                    (frame["nprocs"] == nprocs)]
-        return float(sel["grain_steps_per_s"].iloc[0])
+        return frame[(frame["where"] == where) & (frame["build"] == build) & (frame["model"] == model) &
+                     (frame["nprocs"] == nprocs)].iloc[0]
+
+    def rate(frame, key):
+        return float(run_of(frame, key)["grain_steps_per_s"])
+
+    def pairs(frame, key):
+        run = run_of(frame, key)
+        return float(run["touching_pairs"] + run["gap_pairs"])
 
     # (question, faster, slower): the ratio is the rate of `faster` over the rate of `slower`,
     # i.e. the cost of `slower` relative to `faster` (or a speed-up).
@@ -273,11 +292,24 @@ def report(table, args):
         questions += [("deck {}: now / before, speed, {} rank(s)".format(model, nprocs),
                        ours + (model, nprocs), ("deck", "before", model, nprocs))
                       for nprocs in (2, 1) for model in ("dry", "willett")]
+    rounds = [table[table["round"] == k] for k in range(args.rounds)]
     ratios = []
     for question, faster, slower in questions:
-        per_round = [rate(f, faster) / rate(f, slower) for f in (table[table["round"] == k] for k in range(args.rounds))]
+        per_round = [rate(f, faster) / rate(f, slower) for f in rounds]
         ratios.append({"ratio": question, "median": float(np.median(per_round)), "min": float(np.min(per_round)),
                        "max": float(np.max(per_round))})
+    # Willett over dry per interacting pair (touching, or a bridge on the gap: the pairs that
+    # Willett's physics has and dry's has not), from each run's pairs at its end.
+    if "touching_pairs" in table:
+        for where, nprocs in (("deck", 2), ("deck", 1), ("stock loop", 1)):
+            dry, wet = (where, "ours", "dry", nprocs), (where, "ours", "willett", nprocs)
+            for question, per_round in (
+                    ("{} Willett 42 nl / dry, interacting pairs, {} rank(s)".format(where, nprocs),
+                     [pairs(f, wet) / pairs(f, dry) for f in rounds]),
+                    ("{} Willett 42 nl / dry, cost per interacting pair, {} rank(s)".format(where, nprocs),
+                     [rate(f, dry) / rate(f, wet) * pairs(f, dry) / pairs(f, wet) for f in rounds])):
+                ratios.append({"ratio": question, "median": float(np.median(per_round)),
+                               "min": float(np.min(per_round)), "max": float(np.max(per_round))})
     ratios = pd.DataFrame(ratios)
     ratios.to_csv(os.path.join(args.out, args.name + "_ratios.csv"), index=False, float_format="%.3f")
     print(ratios.to_string(index=False))

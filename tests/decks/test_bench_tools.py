@@ -705,9 +705,9 @@ def _write_pair_work_run(run, loops, counts):
     """A bench/paper.py run directory: run_info.json, a contact dump per (step, deltas) and a
     log of the shear stage whose parts took `loops` [(seconds, pair seconds, steps)]."""
     run.mkdir()
-    columns = ["x1", "y1", "z1", "x2", "y2", "z2", "id1", "id2", "periodic", "fx", "fy", "fz", "delta", "cx",
-               "cy", "cz"]
-    (run / "run_info.json").write_text(json.dumps({"contact_columns": columns, "wall_contact_columns": ["a"]}))
+    import pair_work
+    (run / "run_info.json").write_text(json.dumps({"contact_columns": pair_work.PAIR_COLUMNS,
+                                                   "wall_contact_columns": ["a"]}))
     for step, deltas in counts:
         _write_contact_dump(run / "contacts.{}.dump".format(step), step, deltas)
     work = run.parent / (run.name + "_work")
@@ -754,3 +754,31 @@ def test_build_cost_gives_willett_over_dry_per_interacting_pair():
     assert table["willett_over_dry_per_pair_a"][0] == pytest.approx(1.0)
     assert table["willett_over_dry_per_pair_b"][0] == pytest.approx(1.2 / 1.3)
     assert table["willett_speed_up_b_over_a"][0] == pytest.approx(13.0 / 12.0)
+
+
+def test_shear_speed_gives_willett_over_dry_per_interacting_pair(tmp_path):
+    """shear_speed's ratios: Willett over dry per interacting pair, from the runs' pairs at
+    their ends (a table without the pair columns, written before them, still gives the rest)."""
+    rows = []
+    for where, build, model in (("stock loop", "stock binary", "dry"), ("stock loop", "ours", "dry"),
+                                ("stock loop", "ours", "willett"), ("deck", "ours", "dry"),
+                                ("deck", "ours", "willett")):
+        for nprocs in (1, 2):
+            wet = model == "willett"
+            rows.append(dict(round=0, where=where, build=build, model=model, nprocs=nprocs, seconds=1, steps=1,
+                             grains=1, grain_steps_per_s=(4e6 if wet else 5e6) * nprocs,
+                             touching_pairs=104 if wet else 100, gap_pairs=26 if wet else 0))
+    pd.DataFrame(rows).to_csv(tmp_path / "x.csv", index=False)
+    shear_speed.main(["--scene", "paper", "--from-csv", "--out", str(tmp_path), "--name", "x"])
+    ratios = pd.read_csv(tmp_path / "x_ratios.csv").set_index("ratio")["median"]
+    assert ratios["deck Willett 42 nl / deck dry, cost, 2 ranks (aim <= 1.15)"] == pytest.approx(1.25)
+    assert ratios["deck Willett 42 nl / dry, interacting pairs, 2 rank(s)"] == pytest.approx(1.3)
+    # (the ratios are written to 3 decimals)
+    assert ratios["deck Willett 42 nl / dry, cost per interacting pair, 2 rank(s)"] == pytest.approx(1.25 / 1.3,
+                                                                                                  abs=5e-4)
+    assert ratios["stock loop Willett 42 nl / dry, cost per interacting pair, 1 rank(s)"] == pytest.approx(
+        1.25 / 1.3, abs=5e-4)
+    pd.DataFrame(rows).drop(columns=["touching_pairs", "gap_pairs"]).to_csv(tmp_path / "x.csv", index=False)
+    shear_speed.main(["--scene", "paper", "--from-csv", "--out", str(tmp_path), "--name", "x"])
+    ratios = pd.read_csv(tmp_path / "x_ratios.csv")["ratio"]
+    assert not ratios.str.contains("per interacting pair").any() and len(ratios) == 9

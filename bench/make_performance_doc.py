@@ -287,8 +287,10 @@ STUDIES = [
      "e2e42 and e2e42b)", "pair_work_e2e_willett_over_dry_ratios.csv", None, None),
     ("shear_speed_paper_s44", "44c. Study 37 again, per interacting pair: the paper quarter from rest against "
      "LIGGGHTS' own dry loop", "shear_speed_paper_s44_ratios.csv", None, "shear_speed_paper_s44.png"),
-    ("tried_session44", "44d. Tried and not kept: LIGGGHTS' skin 0.5 r_max for Willett (paper quarter at t = 7.6 s, "
-     "2 ranks)", "tried_session44.csv", None, None),
+    ("tried_session44", "44d. Tried and not kept: LIGGGHTS' skin 0.5 and 0.6 r_max for Willett (paper quarter, "
+     "from rest and at t = 7.6 s, 2 ranks)", "tried_session44.csv", None, None),
+    ("same_physics_paper_willett_skin60", "44e. The physics at skin 0.6 r_max: Willett 42 nl end to end against "
+     "0.35 r_max on the same packing, judged by the six seeds", "same_physics_paper_willett_skin60.csv", None, None),
 ]
 
 

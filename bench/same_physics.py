@@ -238,6 +238,7 @@ def main(argv=None):
     except ValueError as error:  # (a seed in two pooled series)
         p.error(str(error))
     table.insert(0, "change", args.label or args.name)
+    os.makedirs(args.out, exist_ok=True)
     path = os.path.join(args.out, "same_physics_{}.csv".format(args.name))
     table.to_csv(path, index=False, float_format="%.4g")
     with pd.option_context("display.width", 200):

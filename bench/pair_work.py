@@ -43,20 +43,11 @@ PAIR_COLUMNS = ["x1", "y1", "z1", "x2", "y2", "z2", "id1", "id2", "periodic", "f
 
 def shear_parts(logs):
     """[(first step, last step, loop s, pair s, grains)] of the shear stage's parts over a run's
-    attempts, the steps counted from the stage's start (a part ended early by a signal, which
-    shear_loops leaves out, is run again from its restart file)."""
+    attempts (splitbottom_runs.shear_loop_matches), the steps counted from the stage's start."""
     parts, step = [], 0
     for log in logs:
         text = open(log, errors="replace").read()
-        start = text.find("in.splitbottom: shearing")
-        if start < 0:
-            continue
-        previous = start
-        for match in splitbottom_runs.LOOP.finditer(text, start):
-            forced = "Forced restart written" in text[previous:match.start()]
-            previous = match.end()
-            if forced:
-                continue
+        for match in splitbottom_runs.shear_loop_matches(text):
             seconds, steps, grains = float(match.group(1)), int(match.group(3)), int(match.group(4))
             pair = PAIR_TIME.search(text, match.end())
             parts.append((step, step + steps, seconds, float(pair.group(1)) if pair else np.nan, grains))
@@ -150,10 +141,11 @@ def main(argv=None):
     table = pd.concat([per_part, median], ignore_index=True)
     os.makedirs(args.out, exist_ok=True)
     base = os.path.join(args.out, "pair_work_{}".format(args.name))
-    pd.concat(tables, ignore_index=True).to_csv(base + ".csv", index=False, float_format="%.5g")
+    parts = pd.concat(tables, ignore_index=True)
+    parts.to_csv(base + ".csv", index=False, float_format="%.5g")
     table.to_csv(base + "_ratios.csv", index=False, float_format="%.4g")
     with pd.option_context("display.width", 220):
-        print(pd.concat(tables, ignore_index=True).to_string(index=False, float_format="%.4g"))
+        print(parts.to_string(index=False, float_format="%.4g"))
         print(table.to_string(index=False, float_format="%.4g"))
     benchmeta.write_meta(args.out, "pair_work_{}".format(args.name), started)
     print("wrote", base + ".csv", "and", base + "_ratios.csv")

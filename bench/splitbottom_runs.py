@@ -95,20 +95,29 @@ def restart_step(path):
     return take("<q")[0]
 
 
-def shear_loops(text, pauses=None):
-    """(seconds, steps, atoms) of the deck's shear-stage runs (one per part when the stage writes
-    restart files), as loops() gives them. A part that LIGGGHTS ended early on a signal (it writes
-    a "Forced restart" and stops, and its loop line still names the steps it was asked for) is
-    left out: its steps are run again from the last restart file."""
+def shear_loop_matches(text):
+    """The LOOP matches of the deck's shear-stage runs (one per part when the stage writes restart
+    files). A part that LIGGGHTS ended early on a signal (it writes a "Forced restart" and stops,
+    and its loop line still names the steps it was asked for) is left out: its steps are run
+    again from the last restart file."""
     start = text.find("in.splitbottom: shearing")
     if start < 0:
         return []
-    parts, previous = [], start
+    matches, previous = [], start
     for match in LOOP.finditer(text, start):
         if "Forced restart written" not in text[previous:match.start()]:
-            seconds, _, steps, atoms, finish = match.groups()
-            parts.append((loop_seconds(seconds, finish, pauses), int(steps), int(atoms)))
+            matches.append(match)
         previous = match.end()
+    return matches
+
+
+def shear_loops(text, pauses=None):
+    """(seconds, steps, atoms) of the deck's shear-stage runs (shear_loop_matches), as loops()
+    gives them."""
+    parts = []
+    for match in shear_loop_matches(text):
+        seconds, _, steps, atoms, finish = match.groups()
+        parts.append((loop_seconds(seconds, finish, pauses), int(steps), int(atoms)))
     return parts
 
 
